@@ -1,0 +1,1 @@
+"""Post-processing helpers shared by fiberFoam's tutorials and validation."""

@@ -1,0 +1,39 @@
+# fiberFoam tests: GoogleTest unit tests of the physics kernels, and the
+# short validation cases, all run by ctest.
+cmake_minimum_required(VERSION 3.16)
+project(fiberFoamTests CXX)
+
+set(CMAKE_CXX_STANDARD 14)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GoogleTest)
+enable_testing()
+
+get_filename_component(FIBERFOAM_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+
+# Framework-free kernels, compiled here as they are for the OpenFOAM library
+file(GLOB fiberCoreSources ${FIBERFOAM_DIR}/src/fiberCore/*.C)
+add_library(fiberCore STATIC ${fiberCoreSources})
+target_include_directories(fiberCore PUBLIC ${FIBERFOAM_DIR}/src/fiberCore)
+target_link_libraries(fiberCore PUBLIC Eigen3::Eigen)
+target_compile_options(fiberCore PRIVATE -Wall -Wextra -Werror)
+set_source_files_properties(${fiberCoreSources} PROPERTIES LANGUAGE CXX)
+
+file(GLOB fiberCoreTestSources ${CMAKE_CURRENT_SOURCE_DIR}/fiberCore/*.C)
+set_source_files_properties(${fiberCoreTestSources} PROPERTIES LANGUAGE CXX)
+add_executable(fiberCoreTests ${fiberCoreTestSources})
+target_link_libraries(fiberCoreTests fiberCore GTest::gtest_main)
+gtest_discover_tests(fiberCoreTests TEST_PREFIX "unit.")
+
+# Validation cases: each Allrun exits non-zero when a tolerance is missed
+foreach(case couetteStartup)
+    add_test(NAME validation.${case}
+             COMMAND ${FIBERFOAM_DIR}/validation/${case}/Allrun)
+    set_tests_properties(validation.${case} PROPERTIES
+        LABELS validation TIMEOUT 1800)
+endforeach()

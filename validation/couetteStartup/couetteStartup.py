@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""Validation: start-up plane Couette flow against the analytic series.
+
+The gap is h = 1, the top wall starts at U = 1, nu = 1 (times in h^2/nu).
+The velocity u(z, t) of fiberFoam is compared with the series solution at
+the sampled times, while the boundary layer is still growing.
+
+  1. Accuracy at the default mesh and time step: max |u - u_exact|/U over
+     the sampled times (tolerance 0.5%).
+  2. Spatial order: three meshes, time step small enough that the time
+     error is far below the spatial one (order >= 1.8 required).
+  3. Time-step effect: three time steps on the finest mesh (order printed).
+
+Writes couetteStartup.png (profiles against theory) and ends with the line
+'validation couetteStartup: ... PASS|FAIL'; the exit status follows it.
+"""
+
+import argparse
+import os
+import shutil
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.couette import startup_velocity  # noqa: E402
+from fiberfoam.foamFields import (  # noqa: E402
+    cell_centres, read_internal_field, run, set_entry)
+from fiberfoam.verdict import Verdict  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SAMPLE_TIMES = ("0.005", "0.02", "0.05")
+
+
+def run_case(name, nz, delta_t):
+    """Run the template case with nz cells across the gap; return
+    {time: (z, u_x)}."""
+    case = os.path.join(HERE, "runs", name)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(HERE, "case"), case)
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    set_entry(case, "caseParameters", "nz", nz)
+    set_entry(case, "controlDict", "deltaT", delta_t)
+    run(case, "blockMesh")
+    run(case, "fiberFoam")
+    z = cell_centres(case)[:, 2]
+    order = np.argsort(z)
+    return {t: (z[order],
+                read_internal_field(os.path.join(case, t, "U"))[order, 0])
+            for t in SAMPLE_TIMES}
+
+
+def max_error(profiles):
+    """Largest |u - u_exact|/U over all cells and sampled times."""
+    return max(np.abs(u - startup_velocity(z, float(t), 1, 1, 1)).max()
+               for t, (z, u) in profiles.items())
+
+
+def observed_order(errors, ratio=2.0):
+    """Orders from successive errors of a sequence refined by ratio."""
+    return [np.log(e0 / e1) / np.log(ratio)
+            for e0, e1 in zip(errors, errors[1:])]
+
+
+def plot(profiles, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    zf = np.linspace(0, 1, 400)
+    for t, (z, u) in profiles.items():
+        line, = ax.plot(startup_velocity(zf, float(t), 1, 1, 1), zf,
+                        label=f"theory, t = {t}")
+        ax.plot(u, z, "o", ms=3, color=line.get_color(),
+                label=f"fiberFoam, t = {t}")
+    ax.set_xlabel("u / U")
+    ax.set_ylabel("z / h")
+    ax.set_title("Start-up Couette flow (t in h$^2$/$\\nu$)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--nz", type=int, default=50)
+    parser.add_argument("--deltaT", type=float, default=2e-4)
+    parser.add_argument("--meshes", type=int, nargs=3, default=(20, 40, 80))
+    parser.add_argument("--fineDeltaT", type=float, default=1e-5)
+    parser.add_argument("--steps", type=float, nargs=3,
+                        default=(1e-3, 5e-4, 2.5e-4))
+    args = parser.parse_args()
+
+    default = run_case("default", args.nz, args.deltaT)
+    error = max_error(default)
+    print(f"default mesh nz = {args.nz}, deltaT = {args.deltaT}: "
+          f"max |u - u_exact|/U = {error:.3e}")
+    plot(default, os.path.join(HERE, "couetteStartup.png"))
+
+    print(f"\nspatial convergence (deltaT = {args.fineDeltaT})")
+    print(f"{'nz':>6} {'max error/U':>14} {'order':>8}")
+    space = [max_error(run_case(f"mesh{n}", n, args.fineDeltaT))
+             for n in args.meshes]
+    space_order = observed_order(space)
+    for n, e, p in zip(args.meshes, space, [None] + space_order):
+        print(f"{n:6d} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
+
+    finest = args.meshes[-1]
+    print(f"\ntime-step convergence (nz = {finest}; error against the "
+          f"finest-mesh, small-step run)")
+    reference = run_case(f"mesh{finest}", finest, args.fineDeltaT)
+    print(f"{'deltaT':>10} {'max diff/U':>14} {'order':>8}")
+    time_errors = []
+    for dt in args.steps:
+        profiles = run_case(f"dt{dt:g}", finest, dt)
+        time_errors.append(max(np.abs(profiles[t][1] - reference[t][1]).max()
+                               for t in SAMPLE_TIMES))
+    time_order = observed_order(time_errors,
+                                args.steps[0] / args.steps[1])
+    for dt, e, p in zip(args.steps, time_errors, [None] + time_order):
+        print(f"{dt:10.3g} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
+
+    print(f"\nplot: {os.path.join(HERE, 'couetteStartup.png')}")
+    result = Verdict("couetteStartup")
+    result.check("max error/U", error, 0.005, error <= 0.005)
+    result.check("spatial order", min(space_order), ">= 1.8",
+                 min(space_order) >= 1.8)
+    return result.finish()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
