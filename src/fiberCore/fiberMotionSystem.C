@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fiberMotionSystem.H"
+
+#include <cmath>
+#include <stdexcept>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+fiberCore::fiberMotionSystem::fiberMotionSystem()
+:
+    A_(Eigen::Matrix<double, 6, 6>::Zero()),
+    b_(Eigen::Matrix<double, 6, 1>::Zero())
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void fiberCore::fiberMotionSystem::addInertia
+(
+    const fiberShape& shape,
+    const vector3& z0,
+    const vector3& v0,
+    const vector3& omega0,
+    const double dt
+)
+{
+    const double m = shape.mass();
+    const tensor3 I0 = shape.inertia(z0);
+    const vector3 zDot = omega0.cross(z0);
+    const tensor3 IDot0 =
+        (shape.inertiaParallel() - shape.inertiaPerpendicular())
+       *(zDot*z0.transpose() + z0*zDot.transpose());
+
+    A_.topLeftCorner<3, 3>() += (m/dt)*tensor3::Identity();
+    A_.bottomRightCorner<3, 3>() += IDot0 + I0/dt;
+    b_.head<3>() += (m/dt)*v0;
+    b_.tail<3>() += I0*omega0/dt;
+}
+
+
+void fiberCore::fiberMotionSystem::addForce(const vector3& F)
+{
+    b_.head<3>() += F;
+}
+
+
+void fiberCore::fiberMotionSystem::addTorque(const vector3& T)
+{
+    b_.tail<3>() += T;
+}
+
+
+void fiberCore::fiberMotionSystem::addLinearForce
+(
+    const tensor3& Kv,
+    const tensor3& Kw,
+    const vector3& F0
+)
+{
+    A_.topLeftCorner<3, 3>() += Kv;
+    A_.topRightCorner<3, 3>() += Kw;
+    b_.head<3>() += F0;
+}
+
+
+void fiberCore::fiberMotionSystem::addLinearTorque
+(
+    const tensor3& Kv,
+    const tensor3& Kw,
+    const vector3& T0
+)
+{
+    A_.bottomLeftCorner<3, 3>() += Kv;
+    A_.bottomRightCorner<3, 3>() += Kw;
+    b_.tail<3>() += T0;
+}
+
+
+void fiberCore::fiberMotionSystem::solve(vector3& v, vector3& omega) const
+{
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(A_);
+    if (!lu.isInvertible())
+    {
+        throw std::runtime_error
+        (
+            "fiber motion system is singular: a fiber has neither inertia"
+            " nor hydrodynamic resistance"
+        );
+    }
+    const Eigen::Matrix<double, 6, 1> x = lu.solve(b_);
+    v = x.head<3>();
+    omega = x.tail<3>();
+}
+
+
+fiberCore::vector3 fiberCore::rotateAxis
+(
+    const vector3& z,
+    const vector3& omega,
+    const double dt
+)
+{
+    const double magOmega = omega.norm();
+    if (magOmega*dt == 0)
+    {
+        return z.normalized();
+    }
+    const vector3 k = omega/magOmega;
+    const double angle = magOmega*dt;
+    const vector3 rotated =
+        z*std::cos(angle) + k.cross(z)*std::sin(angle)
+      + k*k.dot(z)*(1 - std::cos(angle));
+    return rotated.normalized();
+}
+
+
+// ************************************************************************* //

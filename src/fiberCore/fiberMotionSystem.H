@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    fiberCore::fiberMotionSystem
+
+Description
+    The 6x6 linear system for a fiber's velocity v and angular velocity
+    omega at the new time, implicit in both:
+
+        m/dt (v - v0)                  = F(v, omega)
+        Idot0 omega + I0/dt (omega - omega0) = T(v, omega)
+
+    Idot0 = (I_par - I_perp)(zdot z + z zdot), zdot = omega0 x z0, is the
+    rate of the inertia tensor at the old orientation. Forces enter either
+    explicitly or as linear laws F = F0 - K_v v - K_w omega, whose
+    resistance moves to the left-hand side.
+
+SourceFiles
+    fiberMotionSystem.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_fiberMotionSystem_H
+#define fiberCore_fiberMotionSystem_H
+
+#include "fiberShape.H"
+
+namespace fiberCore
+{
+
+class fiberMotionSystem
+{
+    // Private data
+
+        //- Unknowns (v, omega)
+        Eigen::Matrix<double, 6, 6> A_;
+        Eigen::Matrix<double, 6, 1> b_;
+
+
+public:
+
+    // Constructors
+
+        //- An empty system (no inertia, no force)
+        fiberMotionSystem();
+
+
+    // Member functions
+
+        //- Particle inertia over a step dt from the old state
+        void addInertia
+        (
+            const fiberShape& shape,
+            const vector3& z0,
+            const vector3& v0,
+            const vector3& omega0,
+            double dt
+        );
+
+        //- Explicit force and torque
+        void addForce(const vector3& F);
+        void addTorque(const vector3& T);
+
+        //- Linear force law F = F0 - Kv v - Kw omega
+        void addLinearForce
+        (
+            const tensor3& Kv,
+            const tensor3& Kw,
+            const vector3& F0
+        );
+
+        //- Linear torque law T = T0 - Kv v - Kw omega
+        void addLinearTorque
+        (
+            const tensor3& Kv,
+            const tensor3& Kw,
+            const vector3& T0
+        );
+
+        //- Solve for (v, omega); throws std::runtime_error if singular
+        //  (no inertia and no resistance)
+        void solve(vector3& v, vector3& omega) const;
+};
+
+
+//- Axis z rotated by the angle |omega| dt about omega: exact rotation,
+//  returned as a unit vector
+vector3 rotateAxis(const vector3& z, const vector3& omega, double dt);
+
+
+} // End namespace fiberCore
+
+#endif
+
+// ************************************************************************* //

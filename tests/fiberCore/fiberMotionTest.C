@@ -1,0 +1,283 @@
+// Fiber dynamics kernels: implicit motion system, spheroid drag, axis
+// rotation; Jeffery orbits, settling velocities and conservation laws
+
+#include "spheroidDrag.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+#include <vector>
+
+using namespace fiberCore;
+
+namespace
+{
+
+const double eta = 0.1;
+const double gammaDot = 10;
+
+// Simple shear u = gammaDot z e_x: flow x, gradient z, vorticity -y
+localFlow simpleShear()
+{
+    localFlow flow;
+    flow.u = vector3::Zero();
+    flow.Omega = vector3(0, 0.5*gammaDot, 0);
+    flow.E = tensor3::Zero();
+    flow.E(0, 2) = flow.E(2, 0) = 0.5*gammaDot;
+    return flow;
+}
+
+// Time-integrates one fiber in a uniform linear flow
+struct fiberIntegrator
+{
+    fiberShape shape;
+    spheroidDrag drag;
+    localFlow flow;
+    vector3 z, v, omega;
+
+    fiberIntegrator(double l, double D, double rhop, const vector3& z0)
+    :
+        shape(l, D, rhop),
+        drag(shape, eta),
+        flow(simpleShear()),
+        z(z0.normalized()),
+        v(vector3::Zero()),
+        omega(vector3::Zero())
+    {}
+
+    //- Euler: drag at the old axis. Midpoint: solved again with the drag
+    //  at the axis half a step on (as fiberCloud's orientationScheme)
+    bool midpoint = false;
+
+    void solve(const vector3& zDrag, const double dt, const vector3& F)
+    {
+        fiberMotionSystem system;
+        system.addInertia(shape, z, v, omega, dt);
+        drag.addTo(system, zDrag, flow);
+        system.addForce(F);
+        system.solve(v, omega);
+    }
+
+    void step(const double dt, const vector3& F = vector3::Zero())
+    {
+        const vector3 v0 = v, omega0 = omega;
+        solve(z, dt, F);
+        if (midpoint)
+        {
+            const vector3 zHalf = rotateAxis(z, omega, 0.5*dt);
+            v = v0;
+            omega = omega0;
+            solve(zHalf, dt, F);
+        }
+        z = rotateAxis(z, omega, dt);
+    }
+};
+
+double jefferyPeriod(const double re)
+{
+    return 2*M_PI/gammaDot*(re + 1/re);
+}
+
+// Period from the times at which the axis crosses z_z = 0 downwards
+// (flow direction passed in the sense of the rotation): full 2 pi turns
+double measuredPeriod(fiberIntegrator& f, const double dt, const int turns)
+{
+    std::vector<double> crossings;
+    double t = 0;
+    while (crossings.size() < std::size_t(turns + 1))
+    {
+        const double zz0 = f.z(2)*f.z(0);
+        f.step(dt);
+        t += dt;
+        const double zz1 = f.z(2)*f.z(0);
+        // Through the flow direction (z_x z_z changes sign from + to -)
+        if (zz0 > 0 && zz1 <= 0 && std::abs(f.z(0)) > 0.5)
+        {
+            crossings.push_back(t - dt*zz1/(zz1 - zz0));
+        }
+    }
+    return (crossings.back() - crossings[1])/(turns - 1)*2;
+}
+
+} // End anonymous namespace
+
+
+TEST(fiberShape, massInertiaAndInput)
+{
+    const fiberShape s(1e-3, 1e-4, 7800);
+    EXPECT_NEAR(s.mass(), 7800*M_PI*1e-8*1e-3/4, 1e-20);
+    EXPECT_NEAR(s.inertiaParallel(), s.mass()*1e-8/8, 1e-25);
+    const vector3 z(0, 0, 1);
+    EXPECT_NEAR((s.inertia(z)*z).dot(z), s.inertiaParallel(), 1e-25);
+    EXPECT_THROW(fiberShape(-1e-3, 1e-4, 7800), std::domain_error);
+    EXPECT_THROW(fiberShape(1e-3, 0, 7800), std::domain_error);
+    EXPECT_THROW(fiberShape(2e-4, 1e-4, 7800), std::domain_error);
+}
+
+TEST(fiberMotion, torqueFreeFiberFollowsJefferyEquation)
+{
+    // Negligible inertia: omega x z must equal Jeffery's zdot
+    const vector3 z0 = vector3(0.6, 0.3, 0.74).normalized();
+    fiberIntegrator f(1e-3, 1e-4, 1e-6, z0);
+    f.step(1e-4);
+    const double re = f.shape.spheroidAspectRatio();
+    const double lambda = (re*re - 1)/(re*re + 1);
+    const vector3 Ez = f.flow.E*z0;
+    const vector3 zDot =
+        f.flow.Omega.cross(z0) + lambda*(Ez - z0.dot(Ez)*z0);
+    EXPECT_LT((f.omega.cross(z0) - zDot).norm(), 1e-8*zDot.norm());
+}
+
+TEST(fiberMotion, dwellsNearFlowDirection)
+{
+    // Jeffery: tan(theta) = tan(phi)/re with phi uniform in time, so the
+    // fraction of time with |z_x| > |z_z| is (2/pi) atan(re)
+    fiberIntegrator f(1e-3, 1e-4, 1e-6, vector3(1, 0, 0));
+    const double re = f.shape.spheroidAspectRatio();
+    const double period = jefferyPeriod(re);
+    const int steps = 20000;
+    const double dt = period/steps;
+    int nearFlow = 0;
+    for (int i = 0; i < steps; ++i)
+    {
+        f.step(dt);
+        nearFlow += std::abs(f.z(0)) > std::abs(f.z(2));
+    }
+    EXPECT_NEAR(double(nearFlow)/steps, 2/M_PI*std::atan(re), 2e-3);
+}
+
+// The step is first order, but its O(dt) phase errors cancel between the
+// two symmetric halves of an orbit: the period converges at second order
+TEST(fiberMotion, jefferyPeriodConvergesSecondOrder)
+{
+    std::vector<double> errors;
+    double re = 0;
+    for (const int stepsPerPeriod : {200, 400, 800})
+    {
+        fiberIntegrator f(1e-3, 1e-4, 1e-6, vector3(1, 0, 0.2));
+        re = f.shape.spheroidAspectRatio();
+        const double T = jefferyPeriod(re);
+        errors.push_back
+        (
+            std::abs(measuredPeriod(f, T/stepsPerPeriod, 3)/T - 1)
+        );
+    }
+    const double order1 = std::log2(errors[0]/errors[1]);
+    const double order2 = std::log2(errors[1]/errors[2]);
+    RecordProperty("periodErrorFinest", std::to_string(errors[2]));
+    EXPECT_NEAR(order1, 2, 0.15);
+    EXPECT_NEAR(order2, 2, 0.15);
+    EXPECT_LT(errors[2], 1e-4);
+}
+
+TEST(fiberMotion, axisStaysUnit)
+{
+    fiberIntegrator f(1e-3, 1e-4, 1e-6, vector3(0.3, 0.5, 0.2));
+    for (int i = 0; i < 100000; ++i)
+    {
+        f.step(2e-3);
+    }
+    EXPECT_NEAR(f.z.norm(), 1, 1e-14);
+}
+
+double orbitConstantDrift(const bool midpoint, const int stepsPerPeriod)
+{
+    // C = tan(theta) sqrt(re^2 sin^2 phi + cos^2 phi)/re, theta from the
+    // vorticity axis y, phi in the flow (x) - gradient (z) plane from x
+    auto orbitConstant = [](const vector3& z, const double re)
+    {
+        const double theta = std::acos(std::abs(z(1)));
+        const double phi = std::atan2(z(2), z(0));
+        return std::tan(theta)
+           *std::sqrt(re*re*std::sin(phi)*std::sin(phi)
+                    + std::cos(phi)*std::cos(phi))/re;
+    };
+    fiberIntegrator f(1e-3, 1e-4, 1e-6, vector3(0.5, 0.6, 0.3));
+    f.midpoint = midpoint;
+    const double re = f.shape.spheroidAspectRatio();
+    const double C0 = orbitConstant(f.z, re);
+    const double dt = jefferyPeriod(re)/stepsPerPeriod;
+    for (int i = 0; i < 5*stepsPerPeriod; ++i)
+    {
+        f.step(dt);
+    }
+    return std::abs(orbitConstant(f.z, re)/C0 - 1);
+}
+
+TEST(fiberMotion, orbitConstantDriftEulerFirstOrder)
+{
+    // Over five periods; Euler drifts towards the vorticity axis
+    const double coarse = orbitConstantDrift(false, 2000);
+    const double fine = orbitConstantDrift(false, 4000);
+    std::cout << "Euler orbit-constant drift " << coarse << " " << fine
+              << std::endl;
+    EXPECT_NEAR(std::log2(coarse/fine), 1, 0.15);
+    EXPECT_LT(fine, 0.2);
+}
+
+TEST(fiberMotion, orbitConstantDriftMidpointSecondOrder)
+{
+    const double coarse = orbitConstantDrift(true, 500);
+    const double fine = orbitConstantDrift(true, 1000);
+    std::cout << "midpoint orbit-constant drift " << coarse << " " << fine
+              << std::endl;
+    EXPECT_GT(std::log2(coarse/fine), 1.8);
+    EXPECT_LT(fine, 1e-3);
+}
+
+TEST(fiberMotion, settlingVelocityParallelAndPerpendicular)
+{
+    const vector3 F(0, 0, -1e-6);
+    for (const vector3& axis : {vector3(0, 0, 1), vector3(1, 0, 0)})
+    {
+        fiberIntegrator f(1e-3, 1e-4, 7800, axis);
+        f.flow.Omega.setZero();
+        f.flow.E.setZero();
+        for (int i = 0; i < 200; ++i)
+        {
+            f.step(1e-3, F);
+        }
+        const spheroidResistance& r = f.shape.resistance();
+        const double coefficient = axis(2) == 1 ? r.XA() : r.YA();
+        const double expected = F(2)/(6*M_PI*eta*f.shape.a()*coefficient);
+        EXPECT_NEAR(f.v(2)/expected, 1, 1e-10);
+        EXPECT_NEAR(f.v(0), 0, 1e-14);
+    }
+}
+
+TEST(fiberMotion, freeRotationConservesAngularMomentum)
+{
+    // No fluid: a tumbling fiber keeps L = I(z) omega; the inertia-rate
+    // term makes the error first order in dt (without it, it is O(1))
+    std::vector<double> errors;
+    for (const double dt : {1e-3, 5e-4, 2.5e-4})
+    {
+        const fiberShape shape(1e-3, 1e-4, 7800);
+        vector3 z = vector3(1, 0, 0);
+        vector3 v = vector3::Zero();
+        vector3 omega(5, 0, 1);
+        const vector3 L0 = shape.inertia(z)*omega;
+        for (int i = 0; i < int(std::round(1/dt)); ++i)
+        {
+            fiberMotionSystem system;
+            system.addInertia(shape, z, v, omega, dt);
+            system.solve(v, omega);
+            z = rotateAxis(z, omega, dt);
+        }
+        errors.push_back((shape.inertia(z)*omega - L0).norm()/L0.norm());
+    }
+    std::cout << "angular momentum error " << errors[0] << " " << errors[1]
+              << " " << errors[2] << std::endl;
+    EXPECT_LT(errors[2], 5e-3);
+    EXPECT_NEAR(std::log2(errors[0]/errors[1]), 1, 0.2);
+    EXPECT_NEAR(std::log2(errors[1]/errors[2]), 1, 0.2);
+}
+
+TEST(fiberMotion, singularSystemIsRefused)
+{
+    fiberMotionSystem system;
+    vector3 v, omega;
+    EXPECT_THROW(system.solve(v, omega), std::runtime_error);
+}
