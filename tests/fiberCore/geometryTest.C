@@ -1,0 +1,178 @@
+// Geometric kernels: closest points of two fiber axes, and the deposition
+// kernel's moments on the box grid
+
+#include "boxKernel.H"
+#include "segmentDistance.H"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using Eigen::Vector3d;
+using namespace fiberCore;
+
+namespace
+{
+
+// Brute force: the smallest distance over a fine grid of s, refined once
+double bruteForceDistance
+(
+    const Vector3d& ci, const Vector3d& zi, double li,
+    const Vector3d& cj, const Vector3d& zj, double lj
+)
+{
+    auto distanceTo = [&](const double s)
+    {
+        // Closest point on j to a point on i is a clamped projection
+        const Vector3d p = ci + s*zi;
+        const double t =
+            std::min(std::max((p - cj).dot(zj), -0.5*lj), 0.5*lj);
+        return (cj + t*zj - p).norm();
+    };
+    const int n = 2000;
+    double best = 1e300, sBest = 0;
+    for (int k = 0; k <= n; ++k)
+    {
+        const double s = li*(double(k)/n - 0.5);
+        if (distanceTo(s) < best)
+        {
+            best = distanceTo(s);
+            sBest = s;
+        }
+    }
+    for (int k = -100; k <= 100; ++k)
+    {
+        const double s = std::min
+        (
+            std::max(sBest + k*li/n/100, -0.5*li), 0.5*li
+        );
+        best = std::min(best, distanceTo(s));
+    }
+    return best;
+}
+
+} // End anonymous namespace
+
+
+TEST(segmentDistance, matchesBruteForceOnRandomPairs)
+{
+    std::mt19937 gen(12345);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto randomUnit = [&]()
+    {
+        Vector3d z(u(gen), u(gen), u(gen));
+        return Vector3d(z.normalized());
+    };
+    double worst = 0;
+    for (int pair = 0; pair < 10000; ++pair)
+    {
+        const Vector3d ci(u(gen), u(gen), u(gen));
+        const Vector3d cj(u(gen), u(gen), u(gen));
+        const Vector3d zi = randomUnit(), zj = randomUnit();
+        const double li = 0.2 + 1.8*(u(gen) + 1)/2;
+        const double lj = 0.2 + 1.8*(u(gen) + 1)/2;
+        const closestPoints p = segmentDistance(ci, zi, li, cj, zj, lj);
+        const double brute = bruteForceDistance(ci, zi, li, cj, zj, lj);
+        // Never worse than brute force, and consistent with s_ij, s_ji
+        EXPECT_LE(p.g.norm(), brute + 1e-12);
+        EXPECT_LE(std::abs(p.si), 0.5*li + 1e-15);
+        EXPECT_LE(std::abs(p.sj), 0.5*lj + 1e-15);
+        EXPECT_NEAR
+        (
+            (p.g - ((cj + p.sj*zj) - (ci + p.si*zi))).norm(), 0, 1e-14
+        );
+        worst = std::max(worst, brute - p.g.norm());
+    }
+    EXPECT_LT(worst, 1e-6);
+}
+
+TEST(segmentDistance, parallelOverlapTakesMiddle)
+{
+    const Vector3d z(1, 0, 0);
+    // j shifted by 0.4 along the axis and 0.1 across: overlap [-0.1, 0.5]
+    const closestPoints p = segmentDistance
+    (
+        Vector3d::Zero(), z, 1.0, Vector3d(0.4, 0.1, 0), z, 1.0
+    );
+    EXPECT_NEAR(p.si, 0.2, 1e-14);
+    EXPECT_NEAR(p.sj, -0.2, 1e-14);
+    EXPECT_NEAR((p.g - Vector3d(0, 0.1, 0)).norm(), 0, 1e-14);
+
+    // Antiparallel, end to end without overlap: the two near ends
+    const closestPoints q = segmentDistance
+    (
+        Vector3d::Zero(), z, 1.0, Vector3d(1.5, 0, 0), -z, 1.0
+    );
+    EXPECT_NEAR(q.si, 0.5, 1e-14);
+    EXPECT_NEAR(q.sj, 0.5, 1e-14);
+    EXPECT_NEAR(q.g.norm(), 0.5, 1e-14);
+}
+
+TEST(segmentDistance, crossingAndSymmetry)
+{
+    const closestPoints p = segmentDistance
+    (
+        Vector3d::Zero(), Vector3d(1, 0, 0), 2.0,
+        Vector3d(0.3, 0, 0.2), Vector3d(0, 1, 0), 2.0
+    );
+    EXPECT_NEAR(p.si, 0.3, 1e-14);
+    EXPECT_NEAR(p.sj, 0, 1e-14);
+    EXPECT_NEAR((p.g - Vector3d(0, 0, 0.2)).norm(), 0, 1e-14);
+    const closestPoints q = segmentDistance
+    (
+        Vector3d(0.3, 0, 0.2), Vector3d(0, 1, 0), 2.0,
+        Vector3d::Zero(), Vector3d(1, 0, 0), 2.0
+    );
+    EXPECT_NEAR((q.g + p.g).norm(), 0, 1e-14);
+}
+
+TEST(boxKernel, momentsEverywhereIncludingWallsAndCyclicFaces)
+{
+    const Vector3d L(1.0, 0.5, 0.8);
+    const boxKernel kernel
+    (
+        Vector3d::Zero(), L, {8, 4, 10}, {true, true, false}
+    );
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int sample = 0; sample < 2000; ++sample)
+    {
+        // Also points just outside the periodic faces (force pairs)
+        const Vector3d p
+        (
+            -0.05 + 1.1*u(gen)*L(0), -0.05 + 1.1*u(gen)*L(1), u(gen)*L(2)
+        );
+        double sum = 0;
+        Vector3d moment = Vector3d::Zero();
+        for (const kernelWeight& c : kernel.weights(p))
+        {
+            sum += c.weight;
+            moment += c.weight*c.centre;
+            for (int d = 0; d < 3; ++d)
+            {
+                ASSERT_GE(c.ijk[d], 0);
+                ASSERT_LT(c.ijk[d], kernel.n()[d]);
+            }
+        }
+        EXPECT_NEAR(sum, 1, 1e-13);
+        EXPECT_NEAR((moment - p).norm(), 0, 1e-13);
+    }
+}
+
+TEST(boxKernel, interiorWeightsArePositiveTrilinear)
+{
+    const boxKernel kernel
+    (
+        Vector3d::Zero(), Vector3d(1, 1, 1), {4, 4, 4}, {true, true, false}
+    );
+    // Midway between four cell centres in x-y, on a centre in z
+    for (const kernelWeight& c : kernel.weights(Vector3d(0.25, 0.25, 0.375)))
+    {
+        EXPECT_GE(c.weight, 0);
+        if (c.weight > 0)
+        {
+            EXPECT_NEAR(c.weight, 0.25, 1e-14);
+            EXPECT_EQ(c.ijk[2], 1);
+        }
+    }
+}
