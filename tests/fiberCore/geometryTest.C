@@ -2,10 +2,12 @@
 // kernel's moments on the box grid
 
 #include "boxKernel.H"
+#include "periodicBins.H"
 #include "segmentDistance.H"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using Eigen::Vector3d;
@@ -175,4 +177,47 @@ TEST(boxKernel, interiorWeightsArePositiveTrilinear)
             EXPECT_EQ(c.ijk[2], 1);
         }
     }
+}
+
+TEST(periodicBins, findsEveryPointWithinTheBinSizeAcrossPeriodicFaces)
+{
+    const Vector3d L(1.0, 0.6, 0.5);
+    const double range = 0.13;
+    periodicBins bins(Vector3d::Zero(), L, range, {true, true, false});
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vector3d> points;
+    for (int i = 0; i < 3000; ++i)
+    {
+        points.emplace_back(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
+        bins.insert(i, points.back());
+    }
+    for (int i = 0; i < 200; ++i)
+    {
+        std::vector<int> found = bins.neighbours(points[i]);
+        std::sort(found.begin(), found.end());
+        // No point is listed twice
+        EXPECT_TRUE(std::adjacent_find(found.begin(), found.end())
+                 == found.end());
+        for (int j = 0; j < int(points.size()); ++j)
+        {
+            const double r =
+                bins.minimumImage(points[j] - points[i]).norm();
+            if (r < range)
+            {
+                EXPECT_TRUE(std::binary_search(found.begin(), found.end(), j))
+                    << "point " << j << " at " << r << " from " << i;
+            }
+        }
+    }
+}
+
+TEST(periodicBins, minimumImage)
+{
+    const periodicBins bins
+    (
+        Vector3d::Zero(), Vector3d(1, 2, 3), 0.5, {true, true, false}
+    );
+    const Vector3d d = bins.minimumImage(Vector3d(0.9, -1.5, 2.5));
+    EXPECT_NEAR((d - Vector3d(-0.1, 0.5, 2.5)).norm(), 0, 1e-15);
 }

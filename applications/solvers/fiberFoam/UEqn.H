@@ -5,7 +5,8 @@ tmp<fvVectorMatrix> tUEqn
     fvm::ddt(U) + fvm::div(phi, U)
   + turbulence->divDevReff(U)
  ==
-    fvOptions(U)
+    fibers.momentumSource()
+  + fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 

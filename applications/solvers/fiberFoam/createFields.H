@@ -41,3 +41,6 @@ autoPtr<incompressible::turbulenceModel> turbulence
 );
 
 #include "createFvOptions.H"
+
+Info<< "Constructing the fiber cloud" << endl;
+fiberCloud fibers("fiberCloud", U);

@@ -12,16 +12,19 @@ Group
     grpLagrangianSolvers
 
 Description
-    Transient solver for the incompressible, laminar carrier fluid of a fiber
-    suspension: PIMPLE pressure-velocity coupling with fluid inertia and
-    finite-volume options, on a static mesh (typically the shear box: cyclic
-    sides, a still bottom wall and a moving top wall).
+    Transient solver for a suspension of rigid fibers (fiberCloud) in an
+    incompressible, laminar carrier fluid: PIMPLE pressure-velocity coupling
+    with fluid inertia and finite-volume options, on the shear box (cyclic
+    sides, a still bottom wall and a moving top wall). Each time step the
+    fibers move first, in the flow of the previous step; then the fluid is
+    solved with their reaction.
 
-    Momentum equation, in kinematic form (p and S_U divided by the density):
+    Momentum equation, in kinematic form (p and sources over the density):
 
-        ddt(U) + div(phi U) - div(nu grad U) = - grad p + S_U
+        ddt(U) + div(phi U) - div(nu grad U) = - grad p + S_fibers + S_U
 
-    where S_U collects the finite-volume options.
+    where S_fibers is the fibers' momentum source (zero when one-way
+    coupled) and S_U collects the finite-volume options.
 
 Usage
     blockMesh && fiberFoam
@@ -34,6 +37,7 @@ Usage
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "fiberCloud.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,6 +77,8 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        fibers.evolve();
 
         // Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())

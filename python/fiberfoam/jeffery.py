@@ -1,0 +1,48 @@
+"""Jeffery orbits: theory and measurement from a fiber history file."""
+
+import numpy as np
+
+
+def cox_aspect_ratio(rc):
+    """Equivalent spheroid aspect ratio of a cylinder of aspect ratio rc."""
+    return 1.24 * rc / np.sqrt(np.log(rc))
+
+
+def jeffery_period(gamma_dot, re):
+    """Period of a full 2 pi turn of the axis vector."""
+    return 2 * np.pi / gamma_dot * (re + 1 / re)
+
+
+def jeffery_angle(t, gamma_dot, re):
+    """Angle from the flow direction in the flow-gradient plane of a fiber
+    starting along the flow: tan(theta) = -tan(w t)/re, w = gamma_dot re/
+    (re^2 + 1); returned continuous (unwrapped), decreasing."""
+    w = gamma_dot * re / (re**2 + 1)
+    phase = w * np.asarray(t)
+    turns = np.floor(phase / np.pi + 0.5)
+    return np.arctan(-np.tan(phase - turns * np.pi) / re) - turns * np.pi
+
+
+def read_history(path):
+    """Columns of fiberHistory.dat: a dict of arrays keyed by the header."""
+    with open(path) as f:
+        names = f.readline().lstrip("#").split()
+    data = np.loadtxt(path, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+def flow_gradient_angle(history):
+    """Unwrapped angle of the axis from the flow direction (x) towards the
+    gradient direction (z)."""
+    return np.unwrap(np.arctan2(history["axis_z"], history["axis_x"]))
+
+
+def measured_period(t, angle):
+    """Full-turn period from the times the unwrapped angle passes multiples
+    of -pi (the fiber's line returns every half period), linearly
+    interpolated; needs at least two passes."""
+    k = np.arange(1, int(np.floor(-angle.min() / np.pi)) + 1)
+    if k.size < 2:
+        raise ValueError("fewer than two half turns recorded")
+    times = [np.interp(-kk * np.pi, angle[::-1], t[::-1]) for kk in k]
+    return 2 * (times[-1] - times[0]) / (k[-1] - k[0])

@@ -1,0 +1,492 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fiberCloud.H"
+#include "fiberPacking.H"
+#include "fiberRodWriter.H"
+#include "eigenConversion.H"
+#include "fvcGrad.H"
+#include "interpolation.H"
+#include "wallPolyPatch.H"
+
+#include <stdexcept>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::fiberCloud::orientationSchemeType>
+Foam::fiberCloud::orientationSchemeNames
+({
+    { orientationSchemeType::Euler, "Euler" },
+    { orientationSchemeType::midpoint, "midpoint" },
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Ranges the validation cases cover; outside them the start-up warns
+const Foam::scalar maxValidatedReynolds = 0.1;
+const Foam::scalar maxValidatedStokes = 1e-3;
+const Foam::scalar maxValidatedLengthOverCell = 1;
+const Foam::scalar maxValidatedVolumeFraction = 0.01;
+const Foam::scalar maxValidatedNumberDensity = 1;
+
+// Rotation Omega = curl(u)/2 and strain rate E = sym(grad u) from
+// G = grad(u), G_ij = d u_j/d x_i
+fiberCore::localFlow sampleFlow(const Foam::vector& u, const Foam::tensor& G)
+{
+    fiberCore::localFlow flow;
+    flow.u = Foam::toEigen(u);
+    flow.Omega = 0.5*Eigen::Vector3d
+    (
+        G.yz() - G.zy(),
+        G.zx() - G.xz(),
+        G.xy() - G.yx()
+    );
+    const Eigen::Matrix3d M(Foam::toEigen(G));
+    flow.E = 0.5*(M + M.transpose());
+    return flow;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberCloud::readFluidProperties()
+{
+    const IOdictionary& transport =
+        mesh_.lookupObject<IOdictionary>("transportProperties");
+
+    nu_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    if (!transport.found("rho"))
+    {
+        FatalIOErrorInFunction(transport)
+            << "keyword 'rho' (the fluid density, kg/m3) is missing: the"
+            << " fiber cloud needs it for the drag and the coupling"
+            << exit(FatalIOError);
+    }
+    rho_ = transport.get<scalar>("rho");
+    if (rho_ <= 0 || nu_ <= 0)
+    {
+        FatalIOErrorInFunction(transport)
+            << "rho = " << rho_ << " and nu = " << nu_
+            << " must be positive" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::fiberCloud::addFibers(const List<fiberPlacement>& placements)
+{
+    fiberPacking packing(box_, length_, diameter_);
+    const vector top(box_.origin() + box_.L());
+
+    forAll(placements, i)
+    {
+        const vector& c = placements[i].first();
+        const vector& a = placements[i].second();
+        if (mag(a) < VSMALL)
+        {
+            FatalErrorInFunction
+                << "fiber " << i << ": its axis is zero" << exit(FatalError);
+        }
+        const fiberPlacement p(c, a/mag(a));
+        if (cmptMin(c - box_.origin()) < 0 || cmptMin(top - c) < 0)
+        {
+            FatalErrorInFunction
+                << "fiber " << i << ": centre " << c << " is outside the box "
+                << box_.origin() << " to " << top << exit(FatalError);
+        }
+        const scalar clearance =
+            box_.wallClearance(c, p.second(), length_, diameter_);
+        if (clearance < 0)
+        {
+            FatalErrorInFunction
+                << "fiber " << i << " (centre " << c << ", axis " << a
+                << ") cuts a wall by " << -clearance << " m: both ends must"
+                << " stay at least D/2 from the walls z = " << box_.zMin()
+                << " and " << box_.zMax() << exit(FatalError);
+        }
+        const label j = packing.overlapping(p);
+        if (j >= 0)
+        {
+            FatalErrorInFunction
+                << "fibers " << j << " and " << i << " overlap (centres "
+                << placements[j].first() << " and " << c << "): the surface"
+                << " gap of every pair must be positive" << exit(FatalError);
+        }
+        packing.add(p);
+    }
+
+    // Each fiber goes to the lowest processor whose mesh holds its centre
+    labelList owner(placements.size(), Pstream::nProcs());
+    labelList cell(placements.size(), -1);
+    forAll(placements, i)
+    {
+        cell[i] = mesh_.findCell(placements[i].first());
+        if (cell[i] >= 0)
+        {
+            owner[i] = Pstream::myProcNo();
+        }
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    forAll(placements, i)
+    {
+        if (owner[i] == Pstream::nProcs())
+        {
+            FatalErrorInFunction
+                << "fiber " << i << ": no cell holds its centre "
+                << placements[i].first() << exit(FatalError);
+        }
+        if (owner[i] == Pstream::myProcNo())
+        {
+            addParticle
+            (
+                new fiberParticle
+                (
+                    mesh_,
+                    placements[i].first(),
+                    cell[i],
+                    placements[i].second(),
+                    length_,
+                    diameter_,
+                    i
+                )
+            );
+        }
+    }
+}
+
+
+void Foam::fiberCloud::printScene() const
+{
+    // Shear rate from the walls' mean velocities
+    scalar Ubottom = 0, Utop = 0, Abottom = 0, Atop = 0;
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (!isA<wallPolyPatch>(mesh_.boundaryMesh()[patchi]))
+        {
+            continue;
+        }
+        const scalarField& A = mesh_.magSf().boundaryField()[patchi];
+        const scalarField Ux(U_.boundaryField()[patchi].component(0));
+        const scalarField zf(mesh_.Cf().boundaryField()[patchi].component(2));
+        forAll(A, facei)
+        {
+            const bool isTop = zf[facei] > 0.5*(box_.zMin() + box_.zMax());
+            (isTop ? Utop : Ubottom) += A[facei]*Ux[facei];
+            (isTop ? Atop : Abottom) += A[facei];
+        }
+    }
+    reduce(Ubottom, sumOp<scalar>());
+    reduce(Utop, sumOp<scalar>());
+    reduce(Abottom, sumOp<scalar>());
+    reduce(Atop, sumOp<scalar>());
+    const scalar gammaDot =
+        mag(Utop/max(Atop, VSMALL) - Ubottom/max(Abottom, VSMALL))/box_.L().z();
+
+    const fiberCore::fiberShape shape(length_, diameter_, density_);
+    const fiberCore::spheroidResistance& r = shape.resistance();
+    const scalar eta = fluidViscosity();
+    const scalar a = shape.a();
+    const scalar tauTranslation = shape.mass()/(6*M_PI*eta*a*r.YA());
+    const scalar tauRotation =
+        shape.inertiaPerpendicular()/(8*M_PI*eta*a*a*a*r.YC());
+    const scalar Re = rho_*gammaDot*length_*length_/eta;
+    const scalar St = particleInertia_
+        ? gammaDot*max(tauTranslation, tauRotation) : 0;
+    const scalar cell =
+        min(min(box_.spacing(0), box_.spacing(1)), box_.spacing(2));
+    const scalar V = box_.L().x()*box_.L().y()*box_.L().z();
+    const label N = nFibers();
+    const scalar phi = N*shape.volume()/V;
+    const scalar nl3 = N*pow3(length_)/V;
+
+    Info<< nl << "Fiber scene:" << nl
+        << "    fibers N                  " << N << nl
+        << "    l, D, l/D                 " << length_ << " m, " << diameter_
+        << " m, " << shape.aspectRatio() << nl
+        << "    equivalent spheroid re    " << shape.spheroidAspectRatio()
+        << nl
+        << "    shear rate                " << gammaDot << " 1/s" << nl
+        << "    Jeffery period            "
+        << (gammaDot > 0
+          ? 2*M_PI/gammaDot*(shape.spheroidAspectRatio()
+          + 1/shape.spheroidAspectRatio()) : GREAT) << " s" << nl
+        << "    Reynolds rho gammaDot l^2/eta " << Re << nl
+        << "    Stokes gammaDot tau_p     " << St << nl
+        << "    l/dx (smallest cell)      " << length_/cell << nl
+        << "    volume fraction           " << phi << nl
+        << "    n l^3                     " << nl3 << nl << endl;
+
+    auto warnAbove = [](const char* group, scalar value, scalar limit)
+    {
+        if (value > limit)
+        {
+            WarningInFunction
+                << group << " = " << value << " exceeds " << limit
+                << ", the largest the validation cases cover" << endl;
+        }
+    };
+    warnAbove("Reynolds number", Re, maxValidatedReynolds);
+    warnAbove("Stokes number", St, maxValidatedStokes);
+    if (coupling_->type() != "oneWay")
+    {
+        warnAbove("l/dx (two-way coupled)", length_/cell,
+            maxValidatedLengthOverCell);
+    }
+    warnAbove("volume fraction", phi, maxValidatedVolumeFraction);
+    warnAbove("n l^3", nl3, maxValidatedNumberDensity);
+}
+
+
+void Foam::fiberCloud::evolveFiber
+(
+    fiberParticle& p,
+    const interpolation<vector>& UInterp,
+    const interpolation<tensor>& gradUInterp,
+    const scalar dt
+)
+{
+    const tetIndices tetIs = p.currentTetIndices();
+    const fiberCore::localFlow flow = sampleFlow
+    (
+        UInterp.interpolate(p.coordinates(), tetIs),
+        gradUInterp.interpolate(p.coordinates(), tetIs)
+    );
+    const fiberCore::fiberShape shape(p.length(), p.diameter(), density_);
+    const fiberCore::vector3 z0(toEigen(p.axis()));
+    const fiberCore::vector3 v0(toEigen(p.U()));
+    const fiberCore::vector3 omega0(toEigen(p.omega()));
+    const fiberCore::vector3 Fbody(bodyForce_->force(shape));
+
+    fiberCore::vector3 v, omega;
+    auto solveWithLawsAt = [&](const fiberCore::vector3& zLaw)
+    {
+        fiberCore::fiberMotionSystem system;
+        if (particleInertia_)
+        {
+            system.addInertia(shape, z0, v0, omega0, dt);
+        }
+        hydrodynamics_->addTo(shape, zLaw, flow, system);
+        system.addForce(Fbody);
+        system.solve(v, omega);
+    };
+
+    fiberCore::vector3 zLaw(z0);
+    solveWithLawsAt(zLaw);
+    if (orientationScheme_ == orientationSchemeType::midpoint)
+    {
+        zLaw = fiberCore::rotateAxis(z0, omega, 0.5*dt);
+        solveWithLawsAt(zLaw);
+    }
+    const vector axis(toFoam(fiberCore::rotateAxis(z0, omega, dt)));
+
+    // Hydrodynamic reaction on the fluid, and the totals on the fibers
+    fiberCore::vector3 Fh, Th;
+    hydrodynamics_->forceAndTorque(shape, zLaw, flow, v, omega, Fh, Th);
+    const vector centre(p.position());
+    coupling_->deposit(centre, toFoam(zLaw), p.diameter(), toFoam(Fh),
+        toFoam(Th));
+    forceOnFibers_ += toFoam(Fh);
+    torqueOnFibers_ += (centre ^ toFoam(Fh)) + toFoam(Th);
+
+    // Geometric wall constraint on both ends: the wall stops the fiber
+    vector U(toFoam(v));
+    const scalar clearance = box_.wallClearance
+    (
+        centre + dt*U, axis, p.length(), p.diameter()
+    );
+    if (clearance < 0)
+    {
+        const vector end(centre + dt*U);
+        const scalar mid = 0.5*(box_.zMin() + box_.zMax());
+        U.z() += (end.z() < mid ? -clearance : clearance)/dt;
+        if (box_.wallClearance(centre + dt*U, axis, p.length(), p.diameter())
+          < 0)
+        {
+            // It fits nowhere at this angle: keep it centred
+            U.z() = (mid - centre.z())/dt;
+        }
+    }
+
+    p.U() = U;
+    p.omega() = toFoam(omega);
+    p.axis() = axis;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
+:
+    Cloud<fiberParticle>(U.mesh(), cloudName, false),
+    mesh_(U.mesh()),
+    U_(U),
+    dict_
+    (
+        IOobject
+        (
+            cloudName + "Properties",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    rho_(0),
+    nu_(0),
+    length_(dict_.subDict("fibers").get<scalar>("length")),
+    diameter_(dict_.subDict("fibers").get<scalar>("diameter")),
+    density_(dict_.subDict("fibers").get<scalar>("density")),
+    particleInertia_(dict_.get<bool>("particleInertia")),
+    orientationScheme_
+    (
+        orientationSchemeNames.get("orientationScheme", dict_)
+    ),
+    interpolationSchemes_(dict_.subDict("interpolationSchemes")),
+    box_(mesh_),
+    forceOnFibers_(Zero),
+    torqueOnFibers_(Zero)
+{
+    readFluidProperties();
+
+    try
+    {
+        fiberCore::fiberShape(length_, diameter_, density_);
+    }
+    catch (const std::domain_error& e)
+    {
+        FatalIOErrorInFunction(dict_.subDict("fibers"))
+            << e.what() << exit(FatalIOError);
+    }
+
+    Info<< "Fiber cloud " << cloudName << " submodels:" << endl;
+    hydrodynamics_ = hydrodynamicModel::New(dict_.subDict("hydrodynamics"),
+        *this);
+    bodyForce_ = bodyForceModel::New(dict_.subDict("bodyForce"), *this);
+    coupling_ = couplingModel::New(dict_.subDict("coupling"), *this);
+
+    if (!particleInertia_ && !hydrodynamics_->active())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particleInertia false needs hydrodynamics: with neither,"
+            << " a fiber's motion is undetermined" << exit(FatalIOError);
+    }
+
+    // A written cloud is read; otherwise the initial fibers are placed
+    const bool written = returnReduce
+    (
+        isFile(mesh_.time().timePath()/cloud::prefix/name()/"positions"),
+        orOp<bool>()
+    );
+    if (written)
+    {
+        fiberParticle::readFields(*this);
+        Info<< "Read " << nFibers() << " fibers" << endl;
+    }
+    else
+    {
+        addFibers
+        (
+            fiberInjectionModel::New(dict_.subDict("initialFibers"), *this)
+                ->placements()
+        );
+        Info<< "Placed " << nFibers() << " fibers" << endl;
+    }
+
+    if (dict_.found("history"))
+    {
+        history_.reset(new fiberHistory(dict_.subDict("history"), *this));
+    }
+
+    printScene();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::fiberCloud::nFibers() const
+{
+    return returnReduce(size(), sumOp<label>());
+}
+
+
+void Foam::fiberCloud::evolve()
+{
+    const scalar dt = mesh_.time().deltaTValue();
+
+    coupling_->clear();
+    forceOnFibers_ = Zero;
+    torqueOnFibers_ = Zero;
+
+    scalar sumSpeed = 0, maxSpin = 0;
+    if (size())
+    {
+        const volTensorField gradU(fvc::grad(U_));
+        autoPtr<interpolation<vector>> UInterp
+        (
+            interpolation<vector>::New
+            (
+                interpolationSchemes_.get<word>("U"),
+                U_
+            )
+        );
+        autoPtr<interpolation<tensor>> gradUInterp
+        (
+            interpolation<tensor>::New
+            (
+                interpolationSchemes_.get<word>("gradU"),
+                gradU
+            )
+        );
+
+        for (fiberParticle& p : *this)
+        {
+            evolveFiber(p, UInterp(), gradUInterp(), dt);
+            sumSpeed += mag(p.U());
+            maxSpin = max(maxSpin, mag(p.omega()));
+        }
+    }
+
+    coupling_->finish();
+    reduce(forceOnFibers_, sumOp<vector>());
+    reduce(torqueOnFibers_, sumOp<vector>());
+
+    fiberParticle::trackingData td(*this);
+    Cloud<fiberParticle>::move(*this, td, dt);
+
+    if (history_.valid())
+    {
+        history_->record();
+    }
+
+    const label N = nFibers();
+    reduce(sumSpeed, sumOp<scalar>());
+    reduce(maxSpin, maxOp<scalar>());
+    Info<< "fiberCloud: " << N << " fibers, mean |U| "
+        << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << nl
+        << "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "
+        << torqueOnFibers_ << "; to fluid " << coupling_->forceToFluid()
+        << " " << coupling_->torqueToFluid() << endl;
+}
+
+
+void Foam::fiberCloud::writeFields() const
+{
+    fiberParticle::writeFields(*this);
+    fiberRodWriter(*this).write();
+}
+
+
+// ************************************************************************* //

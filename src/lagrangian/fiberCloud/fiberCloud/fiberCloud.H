@@ -1,0 +1,204 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::fiberCloud
+
+Description
+    The cloud of rigid fibers in the shear box. Each time step, evolve():
+
+    1. samples the fluid at every fiber centre (velocity and its gradient,
+       with OpenFOAM's run-time selected interpolation);
+    2. solves every fiber's 6x6 implicit motion system (fiberCore) with the
+       selected hydrodynamics and body force, and particle inertia;
+    3. rotates the axis exactly by omega*dt (Euler: laws at the old axis;
+       midpoint: solved again with the laws half a step on);
+    4. keeps both fiber ends off the walls (a geometric constraint);
+    5. gives the hydrodynamic force and torque back to the fluid through
+       the selected coupling;
+    6. tracks the centres through the mesh (cyclic and processor faces are
+       OpenFOAM's own).
+
+    Settings: constant/fiberCloudProperties (see the tutorials); the fluid's
+    nu and rho: constant/transportProperties. The cloud's fields are written
+    with every write time (lagrangian/<name>/) and as rods for ParaView
+    (VTK/<name>/).
+
+SourceFiles
+    fiberCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCloud_H
+#define fiberCloud_H
+
+#include "Cloud.H"
+#include "fiberParticle.H"
+#include "IOdictionary.H"
+#include "volFields.H"
+#include "Enum.H"
+#include "shearBox.H"
+#include "hydrodynamicModel.H"
+#include "bodyForceModel.H"
+#include "couplingModel.H"
+#include "fiberInjectionModel.H"
+#include "interpolation.H"
+#include "fiberHistory.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class fiberCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+class fiberCloud
+:
+    public Cloud<fiberParticle>
+{
+public:
+
+    //- Where the laws are evaluated for the axis update
+    enum class orientationSchemeType
+    {
+        Euler,
+        midpoint
+    };
+
+    static const Enum<orientationSchemeType> orientationSchemeNames;
+
+
+private:
+
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- Fluid velocity
+        const volVectorField& U_;
+
+        IOdictionary dict_;
+
+        //- Fluid density and kinematic viscosity
+        scalar rho_;
+        scalar nu_;
+
+        //- Fiber length, diameter and density (of injected fibers)
+        scalar length_;
+        scalar diameter_;
+        scalar density_;
+
+        bool particleInertia_;
+
+        orientationSchemeType orientationScheme_;
+
+        //- Interpolation of U and grad(U) to the fiber centres
+        dictionary interpolationSchemes_;
+
+        shearBox box_;
+
+        autoPtr<hydrodynamicModel> hydrodynamics_;
+        autoPtr<bodyForceModel> bodyForce_;
+        autoPtr<couplingModel> coupling_;
+
+        //- History of chosen fibers (optional)
+        autoPtr<fiberHistory> history_;
+
+        //- Totals on all fibers this step: force, torque about the origin
+        vector forceOnFibers_;
+        vector torqueOnFibers_;
+
+
+    // Private Member Functions
+
+        //- Read rho and nu of the fluid
+        void readFluidProperties();
+
+        //- Check the placements and make the fibers each processor owns
+        void addFibers(const List<fiberPlacement>& placements);
+
+        //- Print the scene's dimensionless groups, warn when outside the
+        //  validated range
+        void printScene() const;
+
+        //- Solve one fiber's velocities, rotate its axis, keep it off the
+        //  walls and deposit its reaction on the fluid
+        void evolveFiber
+        (
+            fiberParticle& p,
+            const interpolation<vector>& UInterp,
+            const interpolation<tensor>& gradUInterp,
+            const scalar dt
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the fluid velocity U; reads the cloud if written,
+        //  otherwise places the initial fibers
+        fiberCloud(const word& cloudName, const volVectorField& U);
+
+        //- No copy construct
+        fiberCloud(const fiberCloud&) = delete;
+
+        //- No copy assignment
+        void operator=(const fiberCloud&) = delete;
+
+
+    // Member Functions
+
+        // Access
+
+            const fvMesh& mesh() const { return mesh_; }
+            const shearBox& box() const { return box_; }
+            const dictionary& dict() const { return dict_; }
+
+            scalar fluidDensity() const { return rho_; }
+
+            //- Dynamic viscosity of the fluid
+            scalar fluidViscosity() const { return rho_*nu_; }
+
+            scalar fiberLength() const { return length_; }
+            scalar fiberDiameter() const { return diameter_; }
+            scalar fiberDensity() const { return density_; }
+
+            //- Total fiber count on all processors
+            label nFibers() const;
+
+
+        // Evolution
+
+            //- Advance the fibers by one fluid time step
+            void evolve();
+
+            //- Kinematic momentum source for the fluid [m/s^2]
+            const volVectorField::Internal& momentumSource() const
+            {
+                return coupling_->momentumSource();
+            }
+
+
+        // I-O
+
+            //- Write the fiber fields and the rods for ParaView
+            virtual void writeFields() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,119 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fiberHistory.H"
+#include "fiberCloud.H"
+#include "SortableList.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fiberHistory::fiberHistory
+(
+    const dictionary& dict,
+    const fiberCloud& cloud
+)
+:
+    cloud_(cloud),
+    interval_(dict.getOrDefault<label>("interval", 1))
+{
+    if (interval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "interval " << interval_ << " must be at least 1"
+            << exit(FatalIOError);
+    }
+    const ITstream& fibers = dict.lookup("fibers");
+    if (!(fibers.size() == 1 && fibers[0].isWord()
+       && fibers[0].wordToken() == "all"))
+    {
+        ids_.insert(dict.get<labelList>("fibers"));
+    }
+
+    if (Pstream::master())
+    {
+        const Time& runTime = cloud.mesh().time();
+        const fileName dir
+        (
+            runTime.globalPath()/"postProcessing"/cloud.name()
+           /runTime.timeName()
+        );
+        mkDir(dir);
+        file_.reset(new OFstream(dir/"fiberHistory.dat"));
+        file_().precision(17);
+        file_()
+            << "# t fiberId x y z axis_x axis_y axis_z U_x U_y U_z"
+            << " omega_x omega_y omega_z" << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberHistory::record()
+{
+    if (cloud_.mesh().time().timeIndex() % interval_ != 0)
+    {
+        return;
+    }
+
+    // Rows of the chosen fibers: id, centre, axis, U, omega
+    List<List<FixedList<scalar, 13>>> procRows(Pstream::nProcs());
+    DynamicList<FixedList<scalar, 13>> rows;
+    for (const fiberParticle& p : cloud_)
+    {
+        if (ids_.empty() || ids_.found(p.id()))
+        {
+            FixedList<scalar, 13> row;
+            row[0] = p.id();
+            const vector c(p.position());
+            for (direction d = 0; d < 3; ++d)
+            {
+                row[1 + d] = c[d];
+                row[4 + d] = p.axis()[d];
+                row[7 + d] = p.U()[d];
+                row[10 + d] = p.omega()[d];
+            }
+            rows.append(row);
+        }
+    }
+    procRows[Pstream::myProcNo()] = rows;
+    Pstream::gatherList(procRows);
+
+    if (Pstream::master())
+    {
+        const List<FixedList<scalar, 13>> all
+        (
+            ListListOps::combine<List<FixedList<scalar, 13>>>
+            (
+                procRows,
+                accessOp<List<FixedList<scalar, 13>>>()
+            )
+        );
+        SortableList<scalar> order(all.size());
+        forAll(all, i)
+        {
+            order[i] = all[i][0];
+        }
+        order.sort();
+        const scalar t = cloud_.mesh().time().value();
+        for (const label i : order.indices())
+        {
+            file_() << t << ' ' << label(all[i][0]);
+            for (label k = 1; k < 13; ++k)
+            {
+                file_() << ' ' << all[i][k];
+            }
+            file_() << nl;
+        }
+        file_().flush();
+    }
+}
+
+
+// ************************************************************************* //

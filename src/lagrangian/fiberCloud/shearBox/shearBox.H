@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::shearBox
+
+Description
+    The shear box a fiber case runs in, read off its mesh and checked: an
+    axis-aligned box of uniform hexahedral cells, cyclic in x and y, with
+    wall patches at z = zMin and z = zMax. Gives the lattice (origin,
+    lengths, cell counts) for the deposition kernel, the periodic wrapping,
+    and where each lattice cell lives (processor, local cell) in parallel.
+
+SourceFiles
+    shearBox.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef shearBox_H
+#define shearBox_H
+
+#include "fvMesh.H"
+#include "boxKernel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class shearBox Declaration
+\*---------------------------------------------------------------------------*/
+
+class shearBox
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- Lower corner and lengths of the box
+        vector origin_;
+        vector L_;
+
+        //- Cells per direction
+        FixedList<label, 3> n_;
+
+        //- Lattice index of each local cell
+        labelList cellIndex_;
+
+        //- Processor and local cell of each lattice index
+        labelList ownerProc_;
+        labelList ownerCell_;
+
+
+    // Private Member Functions
+
+        //- Stop unless the walls and cyclics are those of the shear box
+        void checkPatches() const;
+
+        //- Lattice indices of the local cells; stop if not uniform
+        void indexCells();
+
+        //- Processor and local cell of every lattice index
+        void mapOwners();
+
+
+public:
+
+    // Constructors
+
+        //- Read off and check the mesh
+        explicit shearBox(const fvMesh& mesh);
+
+
+    // Member Functions
+
+        const vector& origin() const { return origin_; }
+        const vector& L() const { return L_; }
+        const FixedList<label, 3>& n() const { return n_; }
+        scalar zMin() const { return origin_.z(); }
+        scalar zMax() const { return origin_.z() + L_.z(); }
+
+        //- Cell size in direction d
+        scalar spacing(const direction d) const { return L_[d]/n_[d]; }
+
+        //- Total number of cells
+        label nCells() const { return n_[0]*n_[1]*n_[2]; }
+
+        //- Lattice index of cell (i, j, k)
+        label index(const std::array<int, 3>& ijk) const
+        {
+            return ijk[0] + n_[0]*(ijk[1] + n_[1]*ijk[2]);
+        }
+
+        //- Processor owning a lattice cell, and its local cell there
+        label ownerProc(const label index) const { return ownerProc_[index]; }
+        label ownerCell(const label index) const { return ownerCell_[index]; }
+
+        //- Cloud-in-cell deposition kernel on this lattice
+        fiberCore::boxKernel kernel() const;
+
+        //- The periodic image of p inside the box in x and y
+        vector wrap(const vector& p) const;
+
+        //- Smallest distance of a fiber's surface from the walls (< 0: it
+        //  cuts a wall), for centre, unit axis, length and diameter
+        scalar wallClearance
+        (
+            const vector& centre,
+            const vector& axis,
+            const scalar length,
+            const scalar diameter
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::couplingModel
+
+Description
+    Run-time selectable momentum coupling from the fibers back to the fluid:
+    each fiber's hydrodynamic force F and torque T are given to the fluid
+    reversed, as a kinematic momentum source (force over density and cell
+    volume) for the momentum equation.
+
+    \verbatim
+        coupling
+        {
+            type    twoWay;     // twoWay | oneWay
+        }
+    \endverbatim
+
+SourceFiles
+    couplingModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef couplingModel_H
+#define couplingModel_H
+
+#include "volFields.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class fiberCloud;
+
+/*---------------------------------------------------------------------------*\
+                         Class couplingModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class couplingModel
+{
+protected:
+
+    // Protected Data
+
+        const fiberCloud& cloud_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("couplingModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        couplingModel,
+        dictionary,
+        (const dictionary& dict, const fiberCloud& cloud),
+        (dict, cloud)
+    );
+
+
+    // Constructors
+
+        couplingModel(const dictionary& dict, const fiberCloud& cloud);
+
+        //- Select from the dictionary's type
+        static autoPtr<couplingModel> New
+        (
+            const dictionary& dict,
+            const fiberCloud& cloud
+        );
+
+
+    //- Destructor
+    virtual ~couplingModel() = default;
+
+
+    // Member Functions
+
+        //- Start a time step with nothing deposited
+        virtual void clear() = 0;
+
+        //- Give the fluid -F and -T of a fiber (centre, axis, diameter)
+        virtual void deposit
+        (
+            const vector& centre,
+            const vector& axis,
+            const scalar diameter,
+            const vector& F,
+            const vector& T
+        ) = 0;
+
+        //- Complete the time step's deposition (parallel exchange)
+        virtual void finish() = 0;
+
+        //- Kinematic momentum source for the fluid [m/s^2]
+        virtual const volVectorField::Internal& momentumSource() const = 0;
+
+        //- Totals given to the fluid this step, on all processors: force,
+        //  and torque about the origin (unwrapped across cyclic faces)
+        virtual vector forceToFluid() const = 0;
+        virtual vector torqueToFluid() const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "oneWayCoupling.H"
+#include "fiberCloud.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace couplingModels
+{
+    defineTypeNameAndDebug(oneWayCoupling, 0);
+    addToRunTimeSelectionTable(couplingModel, oneWayCoupling, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::couplingModels::oneWayCoupling::oneWayCoupling
+(
+    const dictionary& dict,
+    const fiberCloud& cloud
+)
+:
+    couplingModel(dict, cloud),
+    source_
+    (
+        IOobject
+        (
+            "fiberMomentumSource",
+            cloud.mesh().time().timeName(),
+            cloud.mesh()
+        ),
+        cloud.mesh(),
+        dimensionedVector(dimAcceleration, Zero)
+    )
+{}
+
+
+// ************************************************************************* //

@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::couplingModels::oneWayCoupling
+
+Description
+    One-way coupling: the fluid moves the fibers, the fibers give the fluid
+    nothing.
+
+SourceFiles
+    oneWayCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef oneWayCoupling_H
+#define oneWayCoupling_H
+
+#include "couplingModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace couplingModels
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class oneWayCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class oneWayCoupling
+:
+    public couplingModel
+{
+    // Private Data
+
+        //- Zero source
+        volVectorField::Internal source_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("oneWay");
+
+
+    // Constructors
+
+        oneWayCoupling(const dictionary& dict, const fiberCloud& cloud);
+
+
+    // Member Functions
+
+        virtual void clear()
+        {}
+
+        virtual void deposit
+        (
+            const vector&,
+            const vector&,
+            const scalar,
+            const vector&,
+            const vector&
+        )
+        {}
+
+        virtual void finish()
+        {}
+
+        virtual const volVectorField::Internal& momentumSource() const
+        {
+            return source_;
+        }
+
+        virtual vector forceToFluid() const
+        {
+            return Zero;
+        }
+
+        virtual vector torqueToFluid() const
+        {
+            return Zero;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace couplingModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::couplingModels::twoWayCoupling
+
+Description
+    Two-way coupling: each fiber gives the fluid -F at its centre and its
+    torque -T as the force pair -+(1/D) T x tau at r +- (D/2) tau,
+    tau = (T x z)/|T x z|, whose moment is exactly -T. Point forces go to
+    the cells with the shear box's cloud-in-cell kernel (fiberCore::
+    boxKernel): weights that sum to one and keep first moments, also next
+    to the walls, so the fluid receives to round-off the total force and
+    torque the fibers received. Contributions to cells on other processors
+    are sent to them.
+
+SourceFiles
+    twoWayCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef twoWayCoupling_H
+#define twoWayCoupling_H
+
+#include "couplingModel.H"
+#include "boxKernel.H"
+#include "DynamicList.H"
+#include "Tuple2.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace couplingModels
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class twoWayCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class twoWayCoupling
+:
+    public couplingModel
+{
+    // Private Data
+
+        fiberCore::boxKernel kernel_;
+
+        //- Accumulated force per cell, then the kinematic source
+        volVectorField::Internal source_;
+
+        //- Forces for cells of other processors: (local cell there, force)
+        List<DynamicList<Tuple2<label, vector>>> remote_;
+
+        //- This processor's totals (then reduced by finish())
+        vector force_;
+        vector torque_;
+
+
+    // Private Member Functions
+
+        //- Spread a point force over the cells
+        void addPointForce(const vector& p, const vector& f);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("twoWay");
+
+
+    // Constructors
+
+        twoWayCoupling(const dictionary& dict, const fiberCloud& cloud);
+
+
+    // Member Functions
+
+        virtual void clear();
+
+        virtual void deposit
+        (
+            const vector& centre,
+            const vector& axis,
+            const scalar diameter,
+            const vector& F,
+            const vector& T
+        );
+
+        virtual void finish();
+
+        virtual const volVectorField::Internal& momentumSource() const
+        {
+            return source_;
+        }
+
+        virtual vector forceToFluid() const
+        {
+            return force_;
+        }
+
+        virtual vector torqueToFluid() const
+        {
+            return torque_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace couplingModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
