@@ -61,10 +61,12 @@ def cell_centres(case):
 
 
 def set_entry(case, dictionary, entry, value):
-    """Set one dictionary entry (foamDictionary -set)."""
-    run(case, "foamDictionary", os.path.join("system", dictionary)
-        if "/" not in dictionary else dictionary,
-        "-entry", entry, "-set", str(value), log="log.foamDictionary")
+    """Set one dictionary entry (foamDictionary -set); dictionary is a path
+    in the case, or a name in system/. Sub-dictionary entries use '/'."""
+    path = dictionary if "/" in dictionary else os.path.join(
+        "system", dictionary)
+    run(case, "foamDictionary", path, "-entry", entry, "-set", str(value),
+        log="log.foamDictionary")
 
 
 def read_dictionary_scalars(path):

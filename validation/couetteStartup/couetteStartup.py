@@ -17,15 +17,15 @@ Writes couetteStartup.png (profiles against theory) and ends with the line
 
 import argparse
 import os
-import shutil
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.couette import startup_velocity  # noqa: E402
+from fiberfoam.cases import make_case, run_solver  # noqa: E402
 from fiberfoam.foamFields import (  # noqa: E402
-    cell_centres, read_internal_field, run, set_entry)
+    cell_centres, read_internal_field)
 from fiberfoam.verdict import Verdict  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -35,14 +35,11 @@ SAMPLE_TIMES = ("0.005", "0.02", "0.05")
 def run_case(name, nz, delta_t):
     """Run the template case with nz cells across the gap; return
     {time: (z, u_x)}."""
-    case = os.path.join(HERE, "runs", name)
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(os.path.join(HERE, "case"), case)
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
-    set_entry(case, "caseParameters", "nz", nz)
-    set_entry(case, "controlDict", "deltaT", delta_t)
-    run(case, "blockMesh")
-    run(case, "fiberFoam")
+    case = make_case(os.path.join(HERE, "case"),
+                     os.path.join(HERE, "runs", name),
+                     [("caseParameters", "nz", nz),
+                      ("controlDict", "deltaT", delta_t)])
+    run_solver(case)
     z = cell_centres(case)[:, 2]
     order = np.argsort(z)
     return {t: (z[order],
