@@ -15,6 +15,9 @@ include(GoogleTest)
 enable_testing()
 
 get_filename_component(FIBERFOAM_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+if(NOT FIBERFOAM_PYTHON)
+    set(FIBERFOAM_PYTHON /usr/bin/python3)
+endif()
 
 # Framework-free kernels, compiled here as they are for the OpenFOAM library
 file(GLOB fiberCoreSources ${FIBERFOAM_DIR}/src/fiberCore/*.C)
@@ -36,4 +39,12 @@ foreach(case couetteStartup jefferyOrbit)
              COMMAND ${FIBERFOAM_DIR}/validation/${case}/Allrun)
     set_tests_properties(validation.${case} PROPERTIES
         LABELS validation TIMEOUT 1800)
+endforeach()
+
+# OpenFOAM-level tests of the fiber cloud (tests/cases): each script runs
+# fiberFoam on tests/cases/fiberBox and asserts physics or exact agreement
+foreach(test parallel restart couplingBalance badInput)
+    add_test(NAME case.${test}
+             COMMAND ${FIBERFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cases/${test}.py)
+    set_tests_properties(case.${test} PROPERTIES LABELS case TIMEOUT 900)
 endforeach()

@@ -23,3 +23,34 @@ def make_case(template, case, entries=()):
 def run_solver(case, solver="fiberFoam"):
     run(case, solver)
     return case
+
+
+def run_parallel(case, n_procs, solver="fiberFoam"):
+    """decomposePar, then the solver on n_procs processes."""
+    run(case, "decomposePar", "-force")
+    run(case, "mpirun", "-np", str(n_procs), solver, "-parallel",
+        log="log." + solver)
+    return case
+
+
+def set_linear_couette(case):
+    """Start from the settled Couette profile u = Uwall z/Lz (0/U)."""
+    import re
+
+    import numpy as np
+
+    from .foamFields import cell_centres, read_dictionary_scalars
+
+    params = read_dictionary_scalars(
+        os.path.join(case, "system", "caseParameters"))
+    z = cell_centres(case)[:, 2] - 0.0
+    u = params["Uwall"] * z / params["Lz"]
+    values = "\n".join(f"({x:.17g} 0 0)" for x in u)
+    path = os.path.join(case, "0", "U")
+    with open(path) as f:
+        text = f.read()
+    text = re.sub(r"internalField\s+uniform\s+\([^)]*\);",
+                  f"internalField   nonuniform List<vector>\n{u.size}\n(\n"
+                  f"{values}\n)\n;", text, count=1)
+    with open(path, "w") as f:
+        f.write(text)

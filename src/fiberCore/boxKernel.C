@@ -9,6 +9,8 @@ License
 
 #include "boxKernel.H"
 
+#include "formatNumber.H"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -66,7 +68,7 @@ fiberCore::boxKernel::boxKernel
             (
                 "boxKernel: direction " + std::to_string(d) + " has "
               + std::to_string(n[d]) + " cells (a wall-bounded direction"
-                " needs at least 2) and length " + std::to_string(L(d))
+                " needs at least 2) and length " + formatNumber(L(d))
             );
         }
         spacing_(d) = L(d)/n[d];

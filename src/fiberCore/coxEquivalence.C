@@ -9,6 +9,8 @@ License
 
 #include "coxEquivalence.H"
 
+#include "formatNumber.H"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,8 +24,8 @@ double fiberCore::coxEquivalence::spheroidAspectRatio(const double rc)
         throw std::domain_error
         (
             "Cox's cylinder-spheroid equivalence needs l/D >= "
-          + std::to_string(minCylinderAspectRatio) + ", got l/D = "
-          + std::to_string(rc)
+          + fiberCore::formatNumber(minCylinderAspectRatio) + ", got l/D = "
+          + fiberCore::formatNumber(rc)
         );
     }
     return 1.24*rc/std::sqrt(std::log(rc));

@@ -10,6 +10,8 @@ License
 #include "fiberShape.H"
 #include "coxEquivalence.H"
 
+#include "formatNumber.H"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -26,7 +28,7 @@ double positive(const double value, const char* name)
         throw std::domain_error
         (
             std::string("fiber ") + name + " must be positive, got "
-          + std::to_string(value)
+          + fiberCore::formatNumber(value)
         );
     }
     return value;

@@ -9,6 +9,8 @@ License
 
 #include "spheroidResistance.H"
 
+#include "formatNumber.H"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -67,7 +69,7 @@ fiberCore::spheroidResistance::spheroidResistance(const double e)
     {
         throw std::domain_error
         (
-            "spheroidResistance: eccentricity " + std::to_string(e)
+            "spheroidResistance: eccentricity " + fiberCore::formatNumber(e)
           + " is outside [0, 1)"
         );
     }
@@ -92,7 +94,7 @@ fiberCore::spheroidResistance::fromAspectRatio(const double re)
     {
         throw std::domain_error
         (
-            "spheroidResistance: aspect ratio " + std::to_string(re)
+            "spheroidResistance: aspect ratio " + fiberCore::formatNumber(re)
           + " is below 1 (oblate spheroids are not supported)"
         );
     }

@@ -4,6 +4,7 @@
 #include "boxKernel.H"
 #include "periodicBins.H"
 #include "segmentDistance.H"
+#include "torquePair.H"
 
 #include <gtest/gtest.h>
 
@@ -220,4 +221,30 @@ TEST(periodicBins, minimumImage)
     );
     const Vector3d d = bins.minimumImage(Vector3d(0.9, -1.5, 2.5));
     EXPECT_NEAR((d - Vector3d(-0.1, 0.5, 2.5)).norm(), 0, 1e-15);
+}
+
+TEST(torquePair, momentIsTheTorqueAndSumIsZero)
+{
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const double D = 1e-5;
+    for (int sample = 0; sample < 1000; ++sample)
+    {
+        const Vector3d T(u(gen)*1e-12, u(gen)*1e-12, u(gen)*1e-12);
+        // Every fourth: torque along the axis (spin), the fallback branch
+        const Vector3d z = sample % 4
+            ? Vector3d(u(gen), u(gen), u(gen)).normalized()
+            : Vector3d(T.normalized());
+        const auto pair = torquePair(T, z, D);
+        Vector3d moment = Vector3d::Zero(), sum = Vector3d::Zero();
+        for (const pointForce& p : pair)
+        {
+            moment += p.offset.cross(p.force);
+            sum += p.force;
+            EXPECT_NEAR(p.offset.norm(), 0.5*D, 1e-18);
+            EXPECT_NEAR(p.offset.dot(T), 0, 1e-12*T.norm()*D);
+        }
+        EXPECT_LT((moment - T).norm(), 1e-14*T.norm());
+        EXPECT_LT(sum.norm(), 1e-14*T.norm()/D);
+    }
 }

@@ -41,6 +41,22 @@ Usage
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+//- Write every old-time level of a field with it, so that a run restarted
+//  from any written time continues the time scheme exactly
+template<class FieldType>
+void writeOldTimes(FieldType& field)
+{
+    FieldType* level = &field;
+    while (level->nOldTimes())
+    {
+        level = &level->oldTime();
+        level->writeOpt() = IOobject::AUTO_WRITE;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -97,6 +113,8 @@ int main(int argc, char *argv[])
             }
         }
 
+        writeOldTimes(U);
+        writeOldTimes(phi);
         runTime.write();
 
         runTime.printExecutionTime(Info);

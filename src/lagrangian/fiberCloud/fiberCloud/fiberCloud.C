@@ -10,9 +10,8 @@ License
 #include "fiberCloud.H"
 #include "fiberPacking.H"
 #include "fiberRodWriter.H"
+#include "surfaceFields.H"
 #include "eigenConversion.H"
-#include "fvcGrad.H"
-#include "interpolation.H"
 #include "wallPolyPatch.H"
 
 #include <stdexcept>
@@ -38,23 +37,6 @@ const Foam::scalar maxValidatedStokes = 1e-3;
 const Foam::scalar maxValidatedLengthOverCell = 1;
 const Foam::scalar maxValidatedVolumeFraction = 0.01;
 const Foam::scalar maxValidatedNumberDensity = 1;
-
-// Rotation Omega = curl(u)/2 and strain rate E = sym(grad u) from
-// G = grad(u), G_ij = d u_j/d x_i
-fiberCore::localFlow sampleFlow(const Foam::vector& u, const Foam::tensor& G)
-{
-    fiberCore::localFlow flow;
-    flow.u = Foam::toEigen(u);
-    flow.Omega = 0.5*Eigen::Vector3d
-    (
-        G.yz() - G.zy(),
-        G.zx() - G.xz(),
-        G.xy() - G.yx()
-    );
-    const Eigen::Matrix3d M(Foam::toEigen(G));
-    flow.E = 0.5*(M + M.transpose());
-    return flow;
-}
 
 } // End anonymous namespace
 
@@ -250,20 +232,9 @@ void Foam::fiberCloud::printScene() const
 }
 
 
-void Foam::fiberCloud::evolveFiber
-(
-    fiberParticle& p,
-    const interpolation<vector>& UInterp,
-    const interpolation<tensor>& gradUInterp,
-    const scalar dt
-)
+void Foam::fiberCloud::evolveFiber(fiberParticle& p, const scalar dt)
 {
-    const tetIndices tetIs = p.currentTetIndices();
-    const fiberCore::localFlow flow = sampleFlow
-    (
-        UInterp.interpolate(p.coordinates(), tetIs),
-        gradUInterp.interpolate(p.coordinates(), tetIs)
-    );
+    const fiberCore::localFlow flow = sampling_->sample(p);
     const fiberCore::fiberShape shape(p.length(), p.diameter(), density_);
     const fiberCore::vector3 z0(toEigen(p.axis()));
     const fiberCore::vector3 v0(toEigen(p.U()));
@@ -354,7 +325,6 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     (
         orientationSchemeNames.get("orientationScheme", dict_)
     ),
-    interpolationSchemes_(dict_.subDict("interpolationSchemes")),
     box_(mesh_),
     forceOnFibers_(Zero),
     torqueOnFibers_(Zero)
@@ -372,6 +342,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     }
 
     Info<< "Fiber cloud " << cloudName << " submodels:" << endl;
+    sampling_ = samplingModel::New(dict_.subDict("sampling"), *this);
     hydrodynamics_ = hydrodynamicModel::New(dict_.subDict("hydrodynamics"),
         *this);
     bodyForce_ = bodyForceModel::New(dict_.subDict("bodyForce"), *this);
@@ -430,33 +401,14 @@ void Foam::fiberCloud::evolve()
     forceOnFibers_ = Zero;
     torqueOnFibers_ = Zero;
 
-    scalar sumSpeed = 0, maxSpin = 0;
-    if (size())
-    {
-        const volTensorField gradU(fvc::grad(U_));
-        autoPtr<interpolation<vector>> UInterp
-        (
-            interpolation<vector>::New
-            (
-                interpolationSchemes_.get<word>("U"),
-                U_
-            )
-        );
-        autoPtr<interpolation<tensor>> gradUInterp
-        (
-            interpolation<tensor>::New
-            (
-                interpolationSchemes_.get<word>("gradU"),
-                gradU
-            )
-        );
+    sampling_->update(U_);
 
-        for (fiberParticle& p : *this)
-        {
-            evolveFiber(p, UInterp(), gradUInterp(), dt);
-            sumSpeed += mag(p.U());
-            maxSpin = max(maxSpin, mag(p.omega()));
-        }
+    scalar sumSpeed = 0, maxSpin = 0;
+    for (fiberParticle& p : *this)
+    {
+        evolveFiber(p, dt);
+        sumSpeed += mag(p.U());
+        maxSpin = max(maxSpin, mag(p.omega()));
     }
 
     coupling_->finish();

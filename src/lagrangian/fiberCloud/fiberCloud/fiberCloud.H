@@ -12,7 +12,7 @@ Description
     The cloud of rigid fibers in the shear box. Each time step, evolve():
 
     1. samples the fluid at every fiber centre (velocity and its gradient,
-       with OpenFOAM's run-time selected interpolation);
+       with the selected sampling);
     2. solves every fiber's 6x6 implicit motion system (fiberCore) with the
        selected hydrodynamics and body force, and particle inertia;
     3. rotates the axis exactly by omega*dt (Euler: laws at the old axis;
@@ -46,7 +46,7 @@ SourceFiles
 #include "bodyForceModel.H"
 #include "couplingModel.H"
 #include "fiberInjectionModel.H"
-#include "interpolation.H"
+#include "samplingModel.H"
 #include "fiberHistory.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -98,11 +98,9 @@ private:
 
         orientationSchemeType orientationScheme_;
 
-        //- Interpolation of U and grad(U) to the fiber centres
-        dictionary interpolationSchemes_;
-
         shearBox box_;
 
+        autoPtr<samplingModel> sampling_;
         autoPtr<hydrodynamicModel> hydrodynamics_;
         autoPtr<bodyForceModel> bodyForce_;
         autoPtr<couplingModel> coupling_;
@@ -129,13 +127,7 @@ private:
 
         //- Solve one fiber's velocities, rotate its axis, keep it off the
         //  walls and deposit its reaction on the fluid
-        void evolveFiber
-        (
-            fiberParticle& p,
-            const interpolation<vector>& UInterp,
-            const interpolation<tensor>& gradUInterp,
-            const scalar dt
-        );
+        void evolveFiber(fiberParticle& p, const scalar dt);
 
 
 public:

@@ -10,6 +10,7 @@ License
 #include "twoWayCoupling.H"
 #include "fiberCloud.H"
 #include "eigenConversion.H"
+#include "torquePair.H"
 #include "PstreamBuffers.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -49,7 +50,6 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
                 Tuple2<label, vector>(box.ownerCell(index), fc)
             );
         }
-        force_ += fc;
         torque_ += toFoam(c.centre) ^ fc;
     }
 }
@@ -107,23 +107,14 @@ void Foam::couplingModels::twoWayCoupling::deposit
 {
     addPointForce(centre, -F);
 
-    const scalar magT = mag(T);
-    if (magT == 0)
+    for
+    (
+        const fiberCore::pointForce& pf
+      : fiberCore::torquePair(-toEigen(T), toEigen(axis), diameter)
+    )
     {
-        return;
+        addPointForce(centre + toFoam(pf.offset), toFoam(pf.force));
     }
-
-    // Unit tau normal to T, along T x z unless T is along the axis
-    vector tau(T ^ axis);
-    if (mag(tau) < SMALL*magT)
-    {
-        tau = T ^ (mag(T.x()) < 0.5*magT ? vector(1, 0, 0) : vector(0, 1, 0));
-    }
-    tau /= mag(tau);
-
-    const vector f((T ^ tau)/diameter);
-    addPointForce(centre + 0.5*diameter*tau, -f);
-    addPointForce(centre - 0.5*diameter*tau, f);
 }
 
 
@@ -155,7 +146,9 @@ void Foam::couplingModels::twoWayCoupling::finish()
         }
     }
 
-    reduce(force_, sumOp<vector>());
+    // The force as the fluid has it (the field's integral); the torque from
+    // the kernel's unwrapped cell centres
+    force_ = gSum(source_.field());
     reduce(torque_, sumOp<vector>());
 
     const scalarField& V = cloud_.mesh().V();

@@ -56,7 +56,7 @@ class twoWayCoupling
         //- Forces for cells of other processors: (local cell there, force)
         List<DynamicList<Tuple2<label, vector>>> remote_;
 
-        //- This processor's totals (then reduced by finish())
+        //- Totals given to the fluid: force, torque about the origin
         vector force_;
         vector torque_;
 

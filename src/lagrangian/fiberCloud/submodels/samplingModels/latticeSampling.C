@@ -1,0 +1,180 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "latticeSampling.H"
+#include "fiberCloud.H"
+#include "eigenConversion.H"
+#include "fvcGrad.H"
+#include "PstreamBuffers.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace samplingModels
+{
+    defineTypeNameAndDebug(latticeSampling, 0);
+    addToRunTimeSelectionTable(samplingModel, latticeSampling, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+const Foam::FixedList<Foam::scalar, 12>&
+Foam::samplingModels::latticeSampling::values(const label index) const
+{
+    const shearBox& box = cloud_.box();
+    if (box.ownerProc(index) == Pstream::myProcNo())
+    {
+        return local_[box.ownerCell(index)];
+    }
+    return remote_[index];
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::samplingModels::latticeSampling::latticeSampling
+(
+    const dictionary& dict,
+    const fiberCloud& cloud
+)
+:
+    samplingModel(dict, cloud),
+    kernel_(cloud.box().kernel())
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
+{
+    const volTensorField gradU(fvc::grad(U));
+    local_.setSize(U.size());
+    forAll(local_, celli)
+    {
+        for (direction c = 0; c < 3; ++c)
+        {
+            local_[celli][c] = U[celli][c];
+        }
+        for (direction c = 0; c < 9; ++c)
+        {
+            local_[celli][3 + c] = gradU[celli][c];
+        }
+    }
+
+    remote_.clear();
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    // The stencil cells of this processor's fibers that others own
+    const shearBox& box = cloud_.box();
+    List<labelHashSet> wanted(Pstream::nProcs());
+    for (const fiberParticle& p : cloud_)
+    {
+        for
+        (
+            const fiberCore::kernelWeight& w
+          : kernel_.weights(toEigen(p.position()))
+        )
+        {
+            const label index = box.index(w.ijk);
+            if (box.ownerProc(index) != Pstream::myProcNo())
+            {
+                wanted[box.ownerProc(index)].insert(index);
+            }
+        }
+    }
+
+    // Send the requests, answer the others' with values, then collect
+    List<labelList> requested(Pstream::nProcs());
+    {
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        forAll(wanted, proci)
+        {
+            if (proci != Pstream::myProcNo())
+            {
+                requested[proci] = wanted[proci].sortedToc();
+                UOPstream toProc(proci, buffers);
+                toProc << requested[proci];
+            }
+        }
+        buffers.finishedSends();
+
+        PstreamBuffers replies(Pstream::commsTypes::nonBlocking);
+        forAll(wanted, proci)
+        {
+            if (proci != Pstream::myProcNo())
+            {
+                UIPstream fromProc(proci, buffers);
+                const labelList indices(fromProc);
+                List<FixedList<scalar, 12>> answer(indices.size());
+                forAll(indices, i)
+                {
+                    answer[i] = local_[box.ownerCell(indices[i])];
+                }
+                UOPstream toProc(proci, replies);
+                toProc << answer;
+            }
+        }
+        replies.finishedSends();
+
+        forAll(requested, proci)
+        {
+            if (proci != Pstream::myProcNo())
+            {
+                UIPstream fromProc(proci, replies);
+                const List<FixedList<scalar, 12>> answer(fromProc);
+                forAll(answer, i)
+                {
+                    remote_.insert(requested[proci][i], answer[i]);
+                }
+            }
+        }
+    }
+}
+
+
+fiberCore::localFlow Foam::samplingModels::latticeSampling::sample
+(
+    const fiberParticle& p
+) const
+{
+    const shearBox& box = cloud_.box();
+    FixedList<scalar, 12> sum(Zero);
+    for
+    (
+        const fiberCore::kernelWeight& w
+      : kernel_.weights(toEigen(p.position()))
+    )
+    {
+        const FixedList<scalar, 12>& v = values(box.index(w.ijk));
+        forAll(sum, c)
+        {
+            sum[c] += w.weight*v[c];
+        }
+    }
+    return flow
+    (
+        vector(sum[0], sum[1], sum[2]),
+        tensor
+        (
+            sum[3], sum[4], sum[5],
+            sum[6], sum[7], sum[8],
+            sum[9], sum[10], sum[11]
+        )
+    );
+}
+
+
+// ************************************************************************* //

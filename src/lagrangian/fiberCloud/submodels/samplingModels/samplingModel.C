@@ -1,0 +1,63 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "samplingModel.H"
+#include "eigenConversion.H"
+#include "selectSubmodel.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(samplingModel, 0);
+    defineRunTimeSelectionTable(samplingModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+fiberCore::localFlow Foam::samplingModel::flow(const vector& u, const tensor& G)
+{
+    fiberCore::localFlow flow;
+    flow.u = toEigen(u);
+    flow.Omega = 0.5*Eigen::Vector3d
+    (
+        G.yz() - G.zy(),
+        G.zx() - G.xz(),
+        G.xy() - G.yx()
+    );
+    const Eigen::Matrix3d M(toEigen(G));
+    flow.E = 0.5*(M + M.transpose());
+    return flow;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::samplingModel::samplingModel
+(
+    const dictionary&,
+    const fiberCloud& cloud
+)
+:
+    cloud_(cloud)
+{}
+
+
+Foam::autoPtr<Foam::samplingModel> Foam::samplingModel::New
+(
+    const dictionary& dict,
+    const fiberCloud& cloud
+)
+{
+    return selectSubmodel<samplingModel>(dict, cloud);
+}
+
+
+// ************************************************************************* //

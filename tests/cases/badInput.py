@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""Test: bad input stops fiberFoam with a message that names the keyword or
+the fiber and says what is allowed.
+
+Each case changes one thing in tests/cases/fiberBox, runs fiberFoam, and
+requires a non-zero exit and the expected words in its output.
+"""
+
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.cases import make_case  # noqa: E402
+from fiberfoam.foamFields import run, set_entry  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PROPERTIES = "constant/fiberCloudProperties"
+
+
+def positions(*fibers):
+    """A positions file body with the given (centre, axis) pairs."""
+    rows = "\n".join(f"    (({c}) ({a}))" for c, a in fibers)
+    return ("FoamFile { version 2.0; format ascii; class dictionary; "
+            f"object fiberPositions; }}\nfibers\n(\n{rows}\n);\n")
+
+
+def remove(entry, dictionary=PROPERTIES):
+    return lambda case: run(case, "foamDictionary", dictionary, "-entry",
+                            entry, "-remove", log="log.foamDictionary")
+
+
+def setting(entry, value, dictionary=PROPERTIES):
+    return lambda case: set_entry(case, dictionary, entry, value)
+
+
+def fibers_file(*fibers):
+    def write(case):
+        with open(os.path.join(case, "constant", "fiberPositions"), "w") as f:
+            f.write(positions(*fibers))
+    return write
+
+
+CASES = [
+    ("unknown hydrodynamics", setting("hydrodynamics/type", "stokesian"),
+     ["stokesian", "spheroid", "none"]),
+    ("unknown coupling", setting("coupling/type", "threeWay"),
+     ["threeWay", "oneWay", "twoWay"]),
+    ("unknown sampling", setting("sampling/type", "nearest"),
+     ["nearest", "lattice", "interpolation"]),
+    ("unknown orientation scheme", setting("orientationScheme", "RK4"),
+     ["RK4", "Euler", "midpoint"]),
+    ("missing fiber length", remove("fibers/length"), ["length"]),
+    ("negative diameter", setting("fibers/diameter", -1e-5),
+     ["diameter", "positive"]),
+    ("l/D below Cox's range", setting("fibers/length", 2e-5),
+     ["l/D >= 3"]),
+    ("missing fluid density", remove("rho", "constant/transportProperties"),
+     ["rho", "transportProperties"]),
+    ("fiber outside the box", fibers_file(("2e-3 5e-4 5e-4", "1 0 0")),
+     ["fiber 0", "outside the box"]),
+    ("fiber cutting a wall", fibers_file(("5e-4 5e-4 2e-5", "0 0 1")),
+     ["fiber 0", "cuts a wall"]),
+    ("overlapping fibers", fibers_file(("5e-4 5e-4 5e-4", "1 0 0"),
+                                       ("5.2e-4 5.05e-4 5e-4", "0 1 0")),
+     ["fibers 0 and 1 overlap"]),
+    ("random: number and volume fraction",
+     lambda case: [setting("initialFibers", "{ type random; number 3; "
+                           "volumeFraction 0.01; }")(case)],
+     ["number", "volumeFraction"]),
+    ("random: too dense to place",
+     setting("initialFibers", "{ type random; volumeFraction 0.4; "
+             "maxAttempts 50; }"),
+     ["placed only", "maxAttempts"]),
+]
+
+
+def main():
+    failures = 0
+    for index, (name, change, words) in enumerate(CASES):
+        case = make_case(os.path.join(HERE, "fiberBox"),
+                         os.path.join(HERE, "runs", f"badInput{index}"))
+        change(case)
+        result = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
+                                text=True, timeout=300)
+        output = result.stdout + result.stderr
+        missing = [w for w in words if w not in output]
+        ok = result.returncode != 0 and not missing
+        failures += not ok
+        print(f"{name}: exit {result.returncode}"
+              f"{', missing ' + str(missing) if missing else ''}: "
+              f"{'PASS' if ok else 'FAIL'}")
+        if not ok:
+            print("    " + "\n    ".join(output.splitlines()[-12:]))
+    print(f"{len(CASES) - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

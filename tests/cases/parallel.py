@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""Test: fiber trajectories in parallel equal the serial ones.
+
+Six fibers (tests/cases/fiberBox) in the settled Couette flow cross the
+processor boundary of a (2 1 1) decomposition and the cyclic faces. Serial
+and 'mpirun -np 2' histories of every fiber and step are compared:
+one-way coupled to 1e-12 relative, two-way coupled (solver tolerances
+1e-12) to 1e-8.
+"""
+
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_parallel, run_solver, set_linear_couette)
+from fiberfoam.jeffery import read_history  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PROPERTIES = "constant/fiberCloudProperties"
+
+
+def history(coupling, parallel):
+    name = f"{coupling}_{'parallel' if parallel else 'serial'}"
+    case = make_case(
+        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
+        [(PROPERTIES, "coupling/type", coupling),
+         ("fvSolution", "solvers/p/tolerance", 1e-12)])
+    set_linear_couette(case)
+    if parallel:
+        run_parallel(case, 2)
+    else:
+        run_solver(case)
+    return read_history(
+        os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
+
+
+def relative_difference(a, b, columns):
+    x = np.column_stack([a[c] for c in columns])
+    y = np.column_stack([b[c] for c in columns])
+    return np.abs(x - y).max() / np.abs(x).max()
+
+
+def main():
+    failures = 0
+    for coupling, tolerance in (("oneWay", 1e-12), ("twoWay", 1e-8)):
+        serial, parallel = history(coupling, False), history(coupling, True)
+        if serial["t"].size != parallel["t"].size or np.any(
+                serial["fiberId"] != parallel["fiberId"]):
+            print(f"{coupling}: the histories hold different rows")
+            failures += 1
+            continue
+        # Unwrap the periodic x so that a cyclic crossing counts as motion
+        x = serial["x"].reshape(-1, 6)
+        crossed_cyclic = np.any(np.abs(np.diff(x, axis=0)) > 0.5e-3)
+        crossed_processor = np.any((x.min(axis=0) < 0.5e-3)
+                                   & (x.max(axis=0) > 0.5e-3))
+        worst = 0
+        for group in (("x", "y", "z"), ("axis_x", "axis_y", "axis_z"),
+                      ("U_x", "U_y", "U_z"),
+                      ("omega_x", "omega_y", "omega_z")):
+            worst = max(worst, relative_difference(serial, parallel, group))
+        ok = worst <= tolerance and crossed_cyclic and crossed_processor
+        failures += not ok
+        print(f"{coupling}: max relative difference serial/parallel "
+              f"{worst:.3e} (tolerance {tolerance:g}); crossed cyclic "
+              f"{crossed_cyclic}, processor {crossed_processor}: "
+              f"{'PASS' if ok else 'FAIL'}")
+    print(f"{2 - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
