@@ -22,8 +22,8 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import (
-    ColorBy, CreateRenderView, GetColorTransferFunction, LegacyVTKReader,
-    OpenFOAMReader, Outline, SaveScreenshot, Show, Slice, Text)
+    ColorBy, CreateRenderView, GetColorTransferFunction, GetScalarBar,
+    LegacyVTKReader, OpenFOAMReader, Outline, SaveScreenshot, Show, Slice, Text)
 
 imageSize = [1300, 1000]
 
@@ -223,10 +223,7 @@ def render(caseName, foam, rods, time, flowTime, timeName, output):
     cutDisplay.Ambient = 1.0
     cutDisplay.Diffuse = 0.0
     cutDisplay.SetScalarBarVisibility(view, True)
-    bar = lut.GetScalarBar(view) if hasattr(lut, "GetScalarBar") else None
-    if bar is None:
-        from paraview.simple import GetScalarBar
-        bar = GetScalarBar(lut, view)
+    bar = GetScalarBar(lut, view)
     bar.Title = "velocity magnitude [m/s]"
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]

@@ -11,6 +11,7 @@ License
 #include "fiberPacking.H"
 #include "fiberRodWriter.H"
 #include "surfaceFields.H"
+#include "clockValue.H"
 #include "eigenConversion.H"
 #include "wallPolyPatch.H"
 
@@ -396,6 +397,7 @@ Foam::label Foam::fiberCloud::nFibers() const
 void Foam::fiberCloud::evolve()
 {
     const scalar dt = mesh_.time().deltaTValue();
+    const clockValue start(clockValue::now());
 
     coupling_->clear();
     forceOnFibers_ = Zero;
@@ -427,7 +429,8 @@ void Foam::fiberCloud::evolve()
     reduce(sumSpeed, sumOp<scalar>());
     reduce(maxSpin, maxOp<scalar>());
     Info<< "fiberCloud: " << N << " fibers, mean |U| "
-        << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << nl
+        << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << ", took "
+        << double(start.elapsed()) << " s" << nl
         << "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "
         << torqueOnFibers_ << "; to fluid " << coupling_->forceToFluid()
         << " " << coupling_->torqueToFluid() << endl;
