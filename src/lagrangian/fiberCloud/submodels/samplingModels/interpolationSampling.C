@@ -19,7 +19,12 @@ namespace Foam
 namespace samplingModels
 {
     defineTypeNameAndDebug(interpolationSampling, 0);
-    addToRunTimeSelectionTable(samplingModel, interpolationSampling, dictionary);
+    addToRunTimeSelectionTable
+    (
+        samplingModel,
+        interpolationSampling,
+        dictionary
+    );
 }
 }
 
