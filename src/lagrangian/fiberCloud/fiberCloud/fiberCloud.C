@@ -39,6 +39,11 @@ const Foam::scalar maxValidatedLengthOverCell = 1;
 const Foam::scalar maxValidatedVolumeFraction = 0.01;
 const Foam::scalar maxValidatedNumberDensity = 1;
 
+// Explicit two-way coupling with particle inertia: the fiber's rotational
+// inertia against the fluid's in the kernel (8 cells) went unstable at 0.9
+// (pulledFiber, 32^3) and ran at 0.03 (16^3)
+const Foam::scalar maxStableInertiaRatio = 0.1;
+
 } // End anonymous namespace
 
 
@@ -194,6 +199,8 @@ void Foam::fiberCloud::printScene() const
     const label N = nFibers();
     const scalar phi = N*shape.volume()/V;
     const scalar nl3 = N*pow3(length_)/V;
+    const scalar inertiaRatio = shape.inertiaPerpendicular()
+       /(rho_*8*pow3(cell)*sqr(0.5*cell));
 
     Info<< nl << "Fiber scene:" << nl
         << "    fibers N                  " << N << nl
@@ -210,7 +217,8 @@ void Foam::fiberCloud::printScene() const
         << "    Stokes gammaDot tau_p     " << St << nl
         << "    l/dx (smallest cell)      " << length_/cell << nl
         << "    volume fraction           " << phi << nl
-        << "    n l^3                     " << nl3 << nl << endl;
+        << "    n l^3                     " << nl3 << nl
+        << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl << endl;
 
     auto warnAbove = [](const char* group, scalar value, scalar limit)
     {
@@ -227,6 +235,11 @@ void Foam::fiberCloud::printScene() const
     {
         warnAbove("l/dx (two-way coupled)", length_/cell,
             maxValidatedLengthOverCell);
+        if (particleInertia_)
+        {
+            warnAbove("fiber/kernel rotational inertia (two-way coupled)",
+                inertiaRatio, maxStableInertiaRatio);
+        }
     }
     warnAbove("volume fraction", phi, maxValidatedVolumeFraction);
     warnAbove("n l^3", nl3, maxValidatedNumberDensity);
