@@ -86,16 +86,31 @@ void fiberCore::fiberMotionSystem::addLinearTorque
 
 void fiberCore::fiberMotionSystem::solve(vector3& v, vector3& omega) const
 {
-    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(A_);
+    // Forces and torques differ by a length squared in scale: equilibrate
+    // with the diagonal before judging singularity
+    Eigen::Matrix<double, 6, 1> scale;
+    for (int k = 0; k < 6; ++k)
+    {
+        const double a = std::abs(A_(k, k));
+        if (!(a > 0) || !std::isfinite(a))
+        {
+            throw std::runtime_error
+            (
+                "fiber motion system is singular: a fiber has neither"
+                " inertia nor hydrodynamic resistance"
+            );
+        }
+        scale(k) = 1/std::sqrt(a);
+    }
+    const Eigen::Matrix<double, 6, 6> S =
+        scale.asDiagonal()*A_*scale.asDiagonal();
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(S);
     if (!lu.isInvertible())
     {
-        throw std::runtime_error
-        (
-            "fiber motion system is singular: a fiber has neither inertia"
-            " nor hydrodynamic resistance"
-        );
+        throw std::runtime_error("fiber motion system is singular");
     }
-    const Eigen::Matrix<double, 6, 1> x = lu.solve(b_);
+    const Eigen::Matrix<double, 6, 1> x =
+        scale.asDiagonal()*lu.solve(scale.asDiagonal()*b_);
     v = x.head<3>();
     omega = x.tail<3>();
 }

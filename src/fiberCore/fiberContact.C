@@ -1,0 +1,198 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fiberContact.H"
+#include "segmentDistance.H"
+
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using fiberCore::tensor3;
+using fiberCore::vector3;
+
+tensor3 skew(const vector3& r)
+{
+    tensor3 S;
+    S << 0, -r(2), r(1),
+         r(2), 0, -r(0),
+         -r(1), r(0), 0;
+    return S;
+}
+
+// Length over which two near-parallel segments face each other: the
+// overlap of their projections on the bisector of the axes, plus a mean
+// diameter, at most the shorter length
+double facingLength(const fiberCore::bodyState& i, const fiberCore::bodyState& j)
+{
+    const vector3 zj = i.axis.dot(j.axis) < 0 ? vector3(-j.axis) : j.axis;
+    const vector3 b = (i.axis + zj).normalized();
+    const double ci = i.centre.dot(b), cj = j.centre.dot(b);
+    const double hi = 0.5*i.length*std::abs(i.axis.dot(b));
+    const double hj = 0.5*j.length*std::abs(j.axis.dot(b));
+    const double overlap =
+        std::max(0.0, std::min(ci + hi, cj + hj) - std::max(ci - hi, cj - hj));
+    return std::min
+    (
+        overlap + 0.5*(i.diameter + j.diameter),
+        std::min(i.length, j.length)
+    );
+}
+
+// The laws for a contact at gap d along n, lever arm r from i's centre,
+// the other body's contact-point velocity vOther and the lubrication
+// resistance at that gap
+fiberCore::contactRecord addContact
+(
+    fiberCore::fiberMotionSystem& system,
+    const fiberCore::bodyState& i,
+    const double d,
+    const vector3& n,
+    const vector3& r,
+    const vector3& vOther,
+    const double lubrication,
+    const fiberCore::contactParameters& p
+)
+{
+    using fiberCore::contactLaws;
+
+    fiberCore::contactRecord record{false, d, n, vector3::Zero(), 0, 0};
+    if (d > std::max(p.roughness, p.outerGap))
+    {
+        return record;
+    }
+    record.active = true;
+
+    const double magFn = contactLaws::normalForce
+    (
+        d, p.forceScale, p.roughness, 0.25*i.diameter
+    );
+    record.normalForce = -magFn*n;
+
+    const tensor3 nn = n*n.transpose();
+    const tensor3 P = tensor3::Identity() - nn;
+    const vector3 slip0 = P*(i.v + i.omega.cross(r) - vOther);
+
+    tensor3 K = tensor3::Zero();
+    if (magFn > 0 && p.friction > 0)
+    {
+        record.frictionResistance = contactLaws::frictionResistance
+        (
+            p.frictionLaw, p.friction, magFn, slip0.norm(), p.slipScale
+        );
+        K += record.frictionResistance*P;
+    }
+    if (d < p.outerGap)
+    {
+        record.lubricationResistance = lubrication;
+        K += lubrication*nn;
+    }
+
+    // F = F_n - K (v + omega x r - vOther), torque r x F
+    const tensor3 R = skew(r);
+    const vector3 F0 = record.normalForce + K*vOther;
+    system.addLinearForce(K, -K*R, F0);
+    system.addLinearTorque(R*K, -R*K*R, r.cross(F0));
+    return record;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+fiberCore::contactRecord fiberCore::addFiberContact
+(
+    fiberMotionSystem& system,
+    const bodyState& i,
+    const bodyState& j,
+    const vector3& lastNormal,
+    const contactParameters& parameters
+)
+{
+    const closestPoints cp = segmentDistance
+    (
+        i.centre, i.axis, i.length, j.centre, j.axis, j.length
+    );
+    const double magG = cp.g.norm();
+    const vector3 n =
+        magG > 1e-12*i.diameter ? vector3(cp.g/magG) : lastNormal;
+    const double d = magG - 0.5*(i.diameter + j.diameter);
+
+    const vector3 r = cp.si*i.axis + 0.5*cp.g;
+    const vector3 rj = cp.sj*j.axis - 0.5*cp.g;
+    const vector3 vOther = j.v + j.omega.cross(rj);
+
+    const double lubrication = d < parameters.outerGap
+      ? contactLaws::lubricationResistance
+        (
+            parameters.lubricationLaw,
+            parameters.viscosity,
+            std::max(d, parameters.roughness),
+            0.5*i.diameter,
+            0.5*j.diameter,
+            i.axis.cross(j.axis).norm(),
+            facingLength(i, j)
+        )
+      : 0;
+
+    return addContact(system, i, d, n, r, vOther, lubrication, parameters);
+}
+
+
+void fiberCore::addWallContacts
+(
+    fiberMotionSystem& system,
+    const bodyState& i,
+    const double zMin,
+    const double zMax,
+    const contactParameters& parameters
+)
+{
+    const double a = 0.5*i.diameter;
+    // The end's cap faces a wall over about its radius; a fiber lying
+    // along the wall faces it over half its length at each end
+    const double facing = std::max
+    (
+        a, 0.5*i.length*std::sqrt(std::max(0.0, 1 - i.axis(2)*i.axis(2)))
+    );
+
+    for (const double s : {-0.5*i.length, 0.5*i.length})
+    {
+        const vector3 end = i.centre + s*i.axis;
+        for (const double wall : {zMin, zMax})
+        {
+            const double side = wall == zMin ? -1 : 1;
+            const double d = side*(wall - end(2)) - a;
+            const double lubrication = d < parameters.outerGap
+              ? contactLaws::wallLubricationResistance
+                (
+                    parameters.lubricationLaw,
+                    parameters.viscosity,
+                    std::max(d, parameters.roughness),
+                    a,
+                    facing
+                )
+              : 0;
+            addContact
+            (
+                system, i, d, vector3(0, 0, side),
+                s*i.axis + vector3(0, 0, 0.5*(wall - end(2))),
+                vector3::Zero(), lubrication, parameters
+            );
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    fiberCore::fiberContact
+
+Description
+    The contact of fiber i with another fiber j (or a wall) put into i's
+    implicit motion system. Geometry: the closest points of the two axis
+    segments, g from i to j, n = g/|g| (the previous normal when g = 0),
+    gap d = |g| - (D_i + D_j)/2, lever arm r = s_i z_i + g/2 from i's
+    centre. The normal force is explicit; friction and lubrication act on
+    the relative velocity of the contact points,
+
+        dv = v_i + omega_i x r - (v_j + omega_j x r_j),
+
+    with j's velocities from the previous step (order-independent; the
+    price is an O(dt) error in the pair's momentum), and are implicit in
+    i's: F = F_n - K dv with K = k_f (I - nn) + k_l nn, torque r x F.
+    A wall is a body at rest whose closest point is the end's foot on the
+    plane; both ends are tested.
+
+SourceFiles
+    fiberContact.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_fiberContact_H
+#define fiberCore_fiberContact_H
+
+#include "contactLaws.H"
+#include "fiberMotionSystem.H"
+
+namespace fiberCore
+{
+
+//- A body's state at the start of the step
+struct bodyState
+{
+    vector3 centre;
+    vector3 axis;
+    vector3 v;
+    vector3 omega;
+    double length;
+    double diameter;
+};
+
+
+struct contactParameters
+{
+    double roughness;
+    double forceScale;
+    double friction;
+    contactLaws::friction frictionLaw;
+    double slipScale;
+    contactLaws::lubrication lubricationLaw;
+    double viscosity;
+    double outerGap;
+};
+
+
+//- What one contact did (for statistics and the next step)
+struct contactRecord
+{
+    bool active;
+    double gap;
+    vector3 normal;
+    vector3 normalForce;
+    double frictionResistance;
+    double lubricationResistance;
+};
+
+
+//- Add fiber i's contact with fiber j (j's centre already the nearest
+//  periodic image); lastNormal is used when the axes touch
+contactRecord addFiberContact
+(
+    fiberMotionSystem& system,
+    const bodyState& i,
+    const bodyState& j,
+    const vector3& lastNormal,
+    const contactParameters& parameters
+);
+
+
+//- Add fiber i's contacts with the wall planes z = zMin and z = zMax at
+//  both of its ends
+void addWallContacts
+(
+    fiberMotionSystem& system,
+    const bodyState& i,
+    double zMin,
+    double zMax,
+    const contactParameters& parameters
+);
+
+
+} // End namespace fiberCore
+
+#endif
+
+// ************************************************************************* //

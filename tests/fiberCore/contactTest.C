@@ -1,0 +1,226 @@
+// Contact laws and their assembly: continuity, third law, friction bound,
+// lubrication asymptotes, and collisions that stay within the roughness
+
+#include "fiberContact.H"
+#include "spheroidDrag.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using namespace fiberCore;
+
+namespace
+{
+
+const double eta = 0.1;
+const double roughness = 0.5e-6;
+
+contactParameters parameters(const double Fc)
+{
+    return contactParameters
+    {
+        roughness, Fc, 0.3, contactLaws::friction::coulomb, 1e-6,
+        contactLaws::lubrication::reynolds, eta, 5e-6
+    };
+}
+
+bodyState fiber(const vector3& c, const vector3& z)
+{
+    return bodyState
+    {
+        c, z.normalized(), vector3::Zero(), vector3::Zero(), 1e-4, 1e-5
+    };
+}
+
+} // End anonymous namespace
+
+
+TEST(contactLaws, normalForceIsContinuousAndMonotonic)
+{
+    const double Fc = 1e-6, d0 = 2.5e-6, eps = 1e-15;
+    EXPECT_NEAR(contactLaws::normalForce(-roughness - eps, Fc, roughness, d0),
+                contactLaws::normalForce(-roughness + eps, Fc, roughness, d0),
+                1e-8*Fc);
+    EXPECT_NEAR(contactLaws::normalForce(-roughness, Fc, roughness, d0), Fc,
+                1e-15);
+    EXPECT_NEAR(contactLaws::normalForce(roughness - eps, Fc, roughness, d0),
+                0, 1e-8*Fc);
+    EXPECT_EQ(contactLaws::normalForce(2*roughness, Fc, roughness, d0), 0);
+    double last = 0;
+    for (double d = 2*roughness; d > -5*d0; d -= 1e-8)
+    {
+        const double F = contactLaws::normalForce(d, Fc, roughness, d0);
+        EXPECT_GE(F, last);
+        last = F;
+    }
+}
+
+TEST(contactLaws, lubricationMatchesReynoldsAsymptotes)
+{
+    const double a = 5e-6;
+    for (const double h : {1e-9, 1e-8})
+    {
+        // Crossed at right angles, long facing length: 6 pi eta a^2/h
+        const double crossed = contactLaws::lubricationResistance
+        (
+            contactLaws::lubrication::reynolds, eta, h, a, a, 1, 1e-3
+        );
+        EXPECT_NEAR(crossed/(6*M_PI*eta*a*a/h), 1, 1e-12);
+
+        // Parallel: (3 pi/2) eta (a/h)^(3/2) per length, as h/a -> 0
+        const double L = 1e-4;
+        const double parallel = contactLaws::lubricationResistance
+        (
+            contactLaws::lubrication::reynolds, eta, h, a, a, 0, L
+        );
+        EXPECT_NEAR
+        (
+            parallel/(L*1.5*M_PI*eta*std::pow(a/h, 1.5)), 1, 20*h/a
+        );
+
+        // The paper's literal prefactors: twice, and 1/(2 sqrt 2) times
+        EXPECT_NEAR
+        (
+            contactLaws::lubricationResistance
+            (
+                contactLaws::lubrication::paper, eta, h, a, a, 1, 1e-3
+            )/crossed,
+            2, 1e-12
+        );
+        EXPECT_NEAR
+        (
+            contactLaws::lubricationResistance
+            (
+                contactLaws::lubrication::paper, eta, h, a, a, 0, L
+            )/parallel,
+            1/(2*std::sqrt(2.0)), 20*h/a
+        );
+    }
+}
+
+TEST(fiberContact, normalForcesObeyTheThirdLaw)
+{
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int active = 0;
+    for (int pair = 0; pair < 2000; ++pair)
+    {
+        const bodyState i =
+            fiber(vector3::Zero(), vector3(u(gen), u(gen), u(gen)));
+        const bodyState j = fiber
+        (
+            vector3(6e-5*u(gen), 6e-5*u(gen), 6e-5*u(gen)),
+            vector3(u(gen), u(gen), u(gen))
+        );
+        fiberMotionSystem si, sj;
+        const contactRecord ri =
+            addFiberContact(si, i, j, vector3(1, 0, 0), parameters(1e-6));
+        const contactRecord rj =
+            addFiberContact(sj, j, i, vector3(-1, 0, 0), parameters(1e-6));
+        ASSERT_EQ(ri.active, rj.active);
+        EXPECT_LT((ri.normalForce + rj.normalForce).norm(), 1e-18);
+        active += ri.normalForce.norm() > 0;
+    }
+    EXPECT_GT(active, 20);
+}
+
+TEST(fiberContact, frictionOpposesSlidingWithinTheCoulombLimit)
+{
+    // i slides along j's axis while pressed onto it (gap -delta/2)
+    const double Fc = 1e-6;
+    bodyState i = fiber(vector3(0, 0, 1e-5 - 0.5*roughness), vector3(1, 0, 0));
+    const bodyState j = fiber(vector3::Zero(), vector3(0, 1, 0));
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    for (const double speed : {1e-7, 1e-6, 1e-4})
+    {
+        i.v = vector3(speed, 0, 0);
+        fiberMotionSystem system;
+        system.addInertia(shape, i.axis, i.v, i.omega, 1e-5);
+        contactParameters p = parameters(Fc);
+        p.outerGap = 0;     // friction and normal force only
+        const contactRecord r =
+            addFiberContact(system, i, j, vector3(0, 0, -1), p);
+        vector3 v, omega;
+        system.solve(v, omega);
+        const vector3 r_c(0, 0, -0.5e-5);
+        const tensor3 P = tensor3::Identity() - r.normal*r.normal.transpose();
+        const vector3 slip = P*(v + omega.cross(r_c));
+        const vector3 Ff = -r.frictionResistance*slip;
+        EXPECT_LT(Ff.dot(slip), 0) << "speed " << speed;
+        EXPECT_LE(Ff.norm(), p.friction*r.normalForce.norm()*(1 + 1e-12))
+            << "speed " << speed;
+    }
+}
+
+namespace
+{
+
+// Two fibers in still fluid (spheroid drag, inertia), pushed together by
+// opposite forces that alone would give each the speed w; returns the
+// smallest gap over the run
+double collide(const vector3& zj, const double w)
+{
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const spheroidDrag drag(shape, eta);
+    const localFlow still{vector3::Zero(), vector3::Zero(), tensor3::Zero()};
+    bodyState f[2] =
+    {
+        fiber(vector3::Zero(), vector3(1, 0, 0)),
+        fiber(vector3(0, 0, 2e-5), zj)
+    };
+    // Transverse drag at speed w, pushing i up and j down
+    const double push =
+        6*M_PI*eta*shape.a()*shape.resistance().YA()*w;
+    // Force scale from the approach speed (the paper's viscous and
+    // inertial terms with w* = w)
+    const double Fc = contactLaws::forceScale(eta, 960, 1e-4, 1e-5, w, w, 0);
+    const double dt = 0.05*roughness/w;
+    double minGap = 1;
+    vector3 lastNormal[2] = {vector3(0, 0, 1), vector3(0, 0, -1)};
+    for (int step = 0; step < 4000; ++step)
+    {
+        bodyState next[2] = {f[0], f[1]};
+        for (int k = 0; k < 2; ++k)
+        {
+            fiberMotionSystem system;
+            system.addInertia(shape, f[k].axis, f[k].v, f[k].omega, dt);
+            drag.addTo(system, f[k].axis, still);
+            system.addForce(vector3(0, 0, k == 0 ? push : -push));
+            const contactRecord r = addFiberContact
+            (
+                system, f[k], f[1 - k], lastNormal[k], parameters(Fc)
+            );
+            lastNormal[k] = r.normal;
+            minGap = std::min(minGap, r.gap);
+            system.solve(next[k].v, next[k].omega);
+            next[k].centre += dt*next[k].v;
+            next[k].axis = rotateAxis(f[k].axis, next[k].omega, dt);
+        }
+        f[0] = next[0];
+        f[1] = next[1];
+    }
+    return minGap;
+}
+
+} // End anonymous namespace
+
+
+TEST(fiberContact, headOnAndCrossingCollisionsStayWithinTheRoughness)
+{
+    for (const double w : {1e-4, 1e-3, 1e-2})
+    {
+        // Side by side (parallel) and crossing at right angles: they
+        // touch (gap below the roughness) but do not interpenetrate deeper
+        for (const vector3& zj : {vector3(1, 0, 0), vector3(0, 1, 0)})
+        {
+            const double gap = collide(zj, w);
+            std::cout << "w " << w << " axis " << zj.transpose()
+                      << ": smallest gap " << gap << std::endl;
+            EXPECT_GT(gap, -roughness);
+            EXPECT_LT(gap, roughness);
+        }
+    }
+}
