@@ -33,7 +33,11 @@ tensor3 skew(const vector3& r)
 // Length over which two near-parallel segments face each other: the
 // overlap of their projections on the bisector of the axes, plus a mean
 // diameter, at most the shorter length
-double facingLength(const fiberCore::bodyState& i, const fiberCore::bodyState& j)
+double facingLength
+(
+    const fiberCore::bodyState& i,
+    const fiberCore::bodyState& j
+)
 {
     const vector3 zj = i.axis.dot(j.axis) < 0 ? vector3(-j.axis) : j.axis;
     const vector3 b = (i.axis + zj).normalized();

@@ -156,9 +156,8 @@ void Foam::fiberCloud::addFibers(const List<fiberPlacement>& placements)
 }
 
 
-void Foam::fiberCloud::printScene() const
+Foam::scalar Foam::fiberCloud::wallShearRate() const
 {
-    // Shear rate from the walls' mean velocities
     scalar Ubottom = 0, Utop = 0, Abottom = 0, Atop = 0;
     forAll(mesh_.boundary(), patchi)
     {
@@ -180,8 +179,15 @@ void Foam::fiberCloud::printScene() const
     reduce(Utop, sumOp<scalar>());
     reduce(Abottom, sumOp<scalar>());
     reduce(Atop, sumOp<scalar>());
-    const scalar gammaDot =
+    return
         mag(Utop/max(Atop, VSMALL) - Ubottom/max(Abottom, VSMALL))/box_.L().z();
+
+}
+
+
+void Foam::fiberCloud::printScene() const
+{
+    const scalar gammaDot = shearRate_;
 
     const fiberCore::fiberShape shape(length_, diameter_, density_);
     const fiberCore::spheroidResistance& r = shape.resistance();
@@ -218,7 +224,9 @@ void Foam::fiberCloud::printScene() const
         << "    l/dx (smallest cell)      " << length_/cell << nl
         << "    volume fraction           " << phi << nl
         << "    n l^3                     " << nl3 << nl
-        << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl << endl;
+        << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl
+        << "    contact: largest stable dt " << contact_->maxDeltaT() << " s"
+        << nl << endl;
 
     auto warnAbove = [](const char* group, scalar value, scalar limit)
     {
@@ -246,7 +254,14 @@ void Foam::fiberCloud::printScene() const
 }
 
 
-void Foam::fiberCloud::evolveFiber(fiberParticle& p, const scalar dt)
+void Foam::fiberCloud::evolveFiber
+(
+    fiberParticle& p,
+    const scalar dt,
+    const scalar weight,
+    scalar& slip,
+    scalar& perpendicularSlip
+)
 {
     const fiberCore::localFlow flow = sampling_->sample(p);
     const fiberCore::fiberShape shape(p.length(), p.diameter(), density_);
@@ -264,6 +279,7 @@ void Foam::fiberCloud::evolveFiber(fiberParticle& p, const scalar dt)
             system.addInertia(shape, z0, v0, omega0, dt);
         }
         hydrodynamics_->addTo(shape, zLaw, flow, system);
+        contact_->addTo(p, system);
         system.addForce(Fbody);
         system.solve(v, omega);
     };
@@ -281,18 +297,23 @@ void Foam::fiberCloud::evolveFiber(fiberParticle& p, const scalar dt)
     fiberCore::vector3 Fh, Th;
     hydrodynamics_->forceAndTorque(shape, zLaw, flow, v, omega, Fh, Th);
     const vector centre(p.position());
-    coupling_->deposit(centre, toFoam(zLaw), p.diameter(), toFoam(Fh),
-        toFoam(Th));
-    forceOnFibers_ += toFoam(Fh);
-    torqueOnFibers_ += (centre ^ toFoam(Fh)) + toFoam(Th);
+    coupling_->deposit(centre, toFoam(zLaw), p.diameter(),
+        weight*toFoam(Fh), weight*toFoam(Th));
+    forceOnFibers_ += weight*toFoam(Fh);
+    torqueOnFibers_ += weight*((centre ^ toFoam(Fh)) + toFoam(Th));
 
-    // Geometric wall constraint on both ends: the wall stops the fiber
+    const fiberCore::vector3 w(flow.u - v);
+    slip += w.norm();
+    perpendicularSlip += (w - w.dot(zLaw)*zLaw).norm();
+
+    // Without wall contacts, a geometric constraint on both ends: the wall
+    // stops the fiber
     vector U(toFoam(v));
     const scalar clearance = box_.wallClearance
     (
         centre + dt*U, axis, p.length(), p.diameter()
     );
-    if (clearance < 0)
+    if (!contact_->walls() && clearance < 0)
     {
         const vector end(centre + dt*U);
         const scalar mid = 0.5*(box_.zMin() + box_.zMax());
@@ -340,10 +361,15 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         orientationSchemeNames.get("orientationScheme", dict_)
     ),
     box_(mesh_),
+    maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
+    shearRate_(0),
+    meanSlip_(0),
+    meanPerpendicularSlip_(0),
     forceOnFibers_(Zero),
     torqueOnFibers_(Zero)
 {
     readFluidProperties();
+    shearRate_ = wallShearRate();
 
     try
     {
@@ -361,6 +387,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         *this);
     bodyForce_ = bodyForceModel::New(dict_.subDict("bodyForce"), *this);
     coupling_ = couplingModel::New(dict_.subDict("coupling"), *this);
+    contact_ = contactModel::New(dict_.subDict("contact"), *this);
 
     if (!particleInertia_ && !hydrodynamics_->active())
     {
@@ -416,12 +443,39 @@ void Foam::fiberCloud::evolve()
     forceOnFibers_ = Zero;
     torqueOnFibers_ = Zero;
 
-    sampling_->update(U_);
-
-    scalar sumSpeed = 0, maxSpin = 0;
-    for (fiberParticle& p : *this)
+    // Sub-steps where the contact stiffness needs a shorter step
+    contact_->update();
+    const label nSub = label(std::ceil(dt/contact_->maxDeltaT() - SMALL));
+    if (nSub > maxSubCycles_)
     {
-        evolveFiber(p, dt);
+        FatalErrorInFunction
+            << "the contacts need a cloud step below "
+            << contact_->maxDeltaT() << " s (stiffness F_c/(2 roughness)),"
+            << " i.e. " << nSub << " sub-steps of the fluid step " << dt
+            << " s, more than maxSubCycles " << maxSubCycles_ << ": lower"
+            << " deltaT, raise the roughness or maxSubCycles"
+            << exit(FatalError);
+    }
+    const label subSteps = max(nSub, 1);
+    const scalar dtSub = dt/subSteps;
+
+    scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
+    for (label sub = 0; sub < subSteps; ++sub)
+    {
+        if (sub)
+        {
+            contact_->update();
+        }
+        sampling_->update(U_);
+        for (fiberParticle& p : *this)
+        {
+            evolveFiber(p, dtSub, 1.0/subSteps, slip, perpendicularSlip);
+        }
+        fiberParticle::trackingData td(*this);
+        Cloud<fiberParticle>::move(*this, td, dtSub);
+    }
+    for (const fiberParticle& p : *this)
+    {
         sumSpeed += mag(p.U());
         maxSpin = max(maxSpin, mag(p.omega()));
     }
@@ -430,8 +484,16 @@ void Foam::fiberCloud::evolve()
     reduce(forceOnFibers_, sumOp<vector>());
     reduce(torqueOnFibers_, sumOp<vector>());
 
-    fiberParticle::trackingData td(*this);
-    Cloud<fiberParticle>::move(*this, td, dt);
+    const label nSamples = returnReduce(size(), sumOp<label>())*subSteps;
+    meanSlip_ = returnReduce(slip, sumOp<scalar>())/max(nSamples, 1);
+    meanPerpendicularSlip_ =
+        returnReduce(perpendicularSlip, sumOp<scalar>())/max(nSamples, 1);
+    if (subSteps > 1)
+    {
+        Info<< "fiberCloud: " << subSteps << " sub-steps of " << dtSub
+            << " s for the contacts" << endl;
+    }
+    contact_->report();
 
     if (history_.valid())
     {

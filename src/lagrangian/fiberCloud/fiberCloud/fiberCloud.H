@@ -47,6 +47,7 @@ SourceFiles
 #include "couplingModel.H"
 #include "fiberInjectionModel.H"
 #include "samplingModel.H"
+#include "contactModel.H"
 #include "fiberHistory.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -104,6 +105,18 @@ private:
         autoPtr<hydrodynamicModel> hydrodynamics_;
         autoPtr<bodyForceModel> bodyForce_;
         autoPtr<couplingModel> coupling_;
+        autoPtr<contactModel> contact_;
+
+        //- Most cloud sub-steps per fluid step that contacts may ask for
+        label maxSubCycles_;
+
+        //- Shear rate of the walls
+        scalar shearRate_;
+
+        //- Mean fiber-fluid slip |u - v| and its part across the axis, of
+        //  the last step
+        scalar meanSlip_;
+        scalar meanPerpendicularSlip_;
 
         //- History of chosen fibers (optional)
         autoPtr<fiberHistory> history_;
@@ -118,6 +131,9 @@ private:
         //- Read rho and nu of the fluid
         void readFluidProperties();
 
+        //- Shear rate from the walls' mean velocities
+        scalar wallShearRate() const;
+
         //- Check the placements and make the fibers each processor owns
         void addFibers(const List<fiberPlacement>& placements);
 
@@ -127,7 +143,15 @@ private:
 
         //- Solve one fiber's velocities, rotate its axis, keep it off the
         //  walls and deposit its reaction on the fluid
-        void evolveFiber(fiberParticle& p, const scalar dt);
+        //  (a sub-step dt of the fluid step, the deposit weighted)
+        void evolveFiber
+        (
+            fiberParticle& p,
+            const scalar dt,
+            const scalar weight,
+            scalar& slip,
+            scalar& perpendicularSlip
+        );
 
 
 public:
@@ -164,6 +188,13 @@ public:
 
             //- Total fiber count on all processors
             label nFibers() const;
+
+            scalar shearRate() const { return shearRate_; }
+            scalar meanSlip() const { return meanSlip_; }
+            scalar meanPerpendicularSlip() const
+            {
+                return meanPerpendicularSlip_;
+            }
 
 
         // Evolution

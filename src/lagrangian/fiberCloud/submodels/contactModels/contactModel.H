@@ -1,0 +1,121 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::contactModel
+
+Description
+    Run-time selectable contacts of the fibers with each other and with the
+    walls. update() collects, before the fibers are solved, the old states
+    of every fiber a local fiber can touch (on this processor or, through a
+    halo, on others, across cyclic faces); addTo() then puts one fiber's
+    contacts into its implicit motion system.
+
+    \verbatim
+        contact
+        {
+            type    roughContact;   // roughContact | none
+        }
+    \endverbatim
+
+SourceFiles
+    contactModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactModel_H
+#define contactModel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "fiberMotionSystem.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class fiberCloud;
+class fiberParticle;
+
+/*---------------------------------------------------------------------------*\
+                         Class contactModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class contactModel
+{
+protected:
+
+    // Protected Data
+
+        const fiberCloud& cloud_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("contactModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        contactModel,
+        dictionary,
+        (const dictionary& dict, const fiberCloud& cloud),
+        (dict, cloud)
+    );
+
+
+    // Constructors
+
+        contactModel(const dictionary& dict, const fiberCloud& cloud);
+
+        //- Select from the dictionary's type
+        static autoPtr<contactModel> New
+        (
+            const dictionary& dict,
+            const fiberCloud& cloud
+        );
+
+
+    //- Destructor
+    virtual ~contactModel() = default;
+
+
+    // Member Functions
+
+        //- Whether the walls are handled here (else the cloud keeps fiber
+        //  ends off them geometrically)
+        virtual bool walls() const = 0;
+
+        //- The largest cloud time step the contact stiffness allows
+        virtual scalar maxDeltaT() const = 0;
+
+        //- Collect the neighbours' old states for this (sub)step
+        virtual void update() = 0;
+
+        //- Add a fiber's contacts to its motion system
+        virtual void addTo
+        (
+            const fiberParticle& p,
+            fiberCore::fiberMotionSystem& system
+        ) const = 0;
+
+        //- Write the step's contact statistics
+        virtual void report() const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

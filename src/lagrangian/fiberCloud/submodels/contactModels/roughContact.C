@@ -1,0 +1,361 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "roughContact.H"
+#include "fiberCloud.H"
+#include "eigenConversion.H"
+#include "segmentDistance.H"
+#include "PstreamBuffers.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+    defineTypeNameAndDebug(roughContact, 0);
+    addToRunTimeSelectionTable(contactModel, roughContact, dictionary);
+}
+}
+
+const Foam::Enum<fiberCore::contactLaws::friction>
+Foam::contactModels::roughContact::frictionNames
+({
+    { fiberCore::contactLaws::friction::coulomb, "coulomb" },
+    { fiberCore::contactLaws::friction::paper, "paper" },
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Distance from a point to a box (zero inside)
+Foam::scalar distance(const Foam::boundBox& bb, const Foam::point& p)
+{
+    Foam::scalar d2 = 0;
+    for (Foam::direction c = 0; c < 3; ++c)
+    {
+        const Foam::scalar out = Foam::max
+        (
+            Foam::max(bb.min()[c] - p[c], p[c] - bb.max()[c]),
+            0
+        );
+        d2 += out*out;
+    }
+    return Foam::sqrt(d2);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+fiberCore::bodyState Foam::contactModels::roughContact::state
+(
+    const fiberParticle& p
+)
+{
+    return fiberCore::bodyState
+    {
+        toEigen(p.position()), toEigen(p.axis()), toEigen(p.U()),
+        toEigen(p.omega()), p.length(), p.diameter()
+    };
+}
+
+
+void Foam::contactModels::roughContact::exchangeHalo(const scalar reach)
+{
+    const vector& L = cloud_.box().L();
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    const label nLocal = states_.size();
+
+    forAll(procBoxes_, proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            continue;
+        }
+        List<FixedList<scalar, 15>> send;
+        for (label k = 0; k < nLocal; ++k)
+        {
+            const fiberCore::bodyState& s = states_[k];
+            bool nearBy = false;
+            for (const scalar sx : {-L.x(), 0.0, L.x()})
+            {
+                for (const scalar sy : {-L.y(), 0.0, L.y()})
+                {
+                    const point c(s.centre(0) + sx, s.centre(1) + sy,
+                        s.centre(2));
+                    nearBy = nearBy || distance(procBoxes_[proci], c) < reach;
+                }
+            }
+            if (nearBy)
+            {
+                FixedList<scalar, 15> row;
+                row[0] = ids_[k];
+                for (label c = 0; c < 3; ++c)
+                {
+                    row[1 + c] = s.centre(c);
+                    row[4 + c] = s.axis(c);
+                    row[7 + c] = s.v(c);
+                    row[10 + c] = s.omega(c);
+                }
+                row[13] = s.length;
+                row[14] = s.diameter;
+                send.append(row);
+            }
+        }
+        UOPstream toProc(proci, buffers);
+        toProc << send;
+    }
+    buffers.finishedSends();
+
+    forAll(procBoxes_, proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            continue;
+        }
+        UIPstream fromProc(proci, buffers);
+        const List<FixedList<scalar, 15>> received(fromProc);
+        for (const FixedList<scalar, 15>& row : received)
+        {
+            ids_.push_back(label(row[0]));
+            states_.push_back
+            (
+                fiberCore::bodyState
+                {
+                    Eigen::Vector3d(row[1], row[2], row[3]),
+                    Eigen::Vector3d(row[4], row[5], row[6]),
+                    Eigen::Vector3d(row[7], row[8], row[9]),
+                    Eigen::Vector3d(row[10], row[11], row[12]),
+                    row[13], row[14]
+                }
+            );
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactModels::roughContact::roughContact
+(
+    const dictionary& dict,
+    const fiberCloud& cloud
+)
+:
+    contactModel(dict, cloud),
+    parameters_(),
+    lubrication_(true),
+    referenceVelocity_(dict.getOrDefault<scalar>("referenceVelocity", 0)),
+    procBoxes_(Pstream::nProcs()),
+    touching_(0),
+    smallestGap_(GREAT)
+{
+    parameters_.roughness = dict.get<scalar>("roughness");
+    parameters_.friction = dict.get<scalar>("friction");
+    parameters_.frictionLaw =
+        frictionNames.getOrDefault("frictionLaw", dict,
+            fiberCore::contactLaws::friction::coulomb);
+    parameters_.outerGap = dict.get<scalar>("outerGap");
+    parameters_.viscosity = cloud.fluidViscosity();
+    parameters_.forceScale = 0;
+
+    const word lubrication(dict.get<word>("lubrication"));
+    if (lubrication == "reynolds" || lubrication == "paper")
+    {
+        parameters_.lubricationLaw = lubrication == "reynolds"
+            ? fiberCore::contactLaws::lubrication::reynolds
+            : fiberCore::contactLaws::lubrication::paper;
+    }
+    else if (lubrication == "none")
+    {
+        lubrication_ = false;
+        parameters_.lubricationLaw =
+            fiberCore::contactLaws::lubrication::reynolds;
+        parameters_.outerGap = 0;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "lubrication " << lubrication << " is not one of: reynolds"
+            << " (the Reynolds-equation asymptotes), paper, none"
+            << exit(FatalIOError);
+    }
+
+    if (parameters_.roughness <= 0 || parameters_.friction < 0
+     || parameters_.outerGap < 0 || referenceVelocity_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "roughness must be positive; friction, outerGap and"
+            << " referenceVelocity not negative" << exit(FatalIOError);
+    }
+    if (referenceVelocity_ == 0)
+    {
+        referenceVelocity_ = cloud.shearRate()*cloud.fiberLength();
+        if (referenceVelocity_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "the walls do not shear the fluid: give"
+                << " referenceVelocity [m/s], the floor of the fiber-fluid"
+                << " slip in the contact force scale" << exit(FatalIOError);
+        }
+    }
+    parameters_.slipScale = 1e-3*referenceVelocity_;
+
+    procBoxes_[Pstream::myProcNo()] = boundBox(cloud.mesh().points(), false);
+    Pstream::gatherList(procBoxes_);
+    Pstream::scatterList(procBoxes_);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
+{
+    const fiberCore::fiberShape shape
+    (
+        cloud_.fiberLength(), cloud_.fiberDiameter(), cloud_.fiberDensity()
+    );
+    const scalar k = parameters_.forceScale/(2*parameters_.roughness);
+    if (k <= 0)
+    {
+        return GREAT;
+    }
+    // Drag against a contact force: translation, and rotation about the
+    // centre with the force at an end (lever a)
+    const fiberCore::spheroidResistance& r = shape.resistance();
+    const scalar zeta = M_PI*cloud_.fluidViscosity()*shape.a()
+       *min(6*min(r.XA(), r.YA()), 8*r.YC());
+    return max(zeta/k, std::sqrt(shape.mass()/k));
+}
+
+
+void Foam::contactModels::roughContact::update()
+{
+    const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
+    parameters_.forceScale = fiberCore::contactLaws::forceScale
+    (
+        cloud_.fluidViscosity(),
+        cloud_.fluidDensity(),
+        l,
+        D,
+        max(cloud_.meanSlip(), referenceVelocity_),
+        max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
+        0
+    );
+
+    states_.clear();
+    ids_.clear();
+    for (const fiberParticle& p : cloud_)
+    {
+        states_.push_back(state(p));
+        ids_.push_back(p.id());
+    }
+    const label nLocal = states_.size();
+    const scalar reach = l + D + max(parameters_.outerGap,
+        parameters_.roughness);
+    if (Pstream::parRun())
+    {
+        exchangeHalo(reach);
+    }
+
+    bins_.reset
+    (
+        new fiberCore::periodicBins
+        (
+            toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()), reach,
+            {true, true, false}
+        )
+    );
+    for (std::size_t k = 0; k < states_.size(); ++k)
+    {
+        bins_->insert(k, states_[k].centre);
+    }
+
+    // The fibers within contact range of each local one, and the gaps
+    near_.clear();
+    touching_ = 0;
+    smallestGap_ = GREAT;
+    const scalar range = max(parameters_.outerGap, parameters_.roughness);
+    for (label k = 0; k < nLocal; ++k)
+    {
+        const fiberCore::bodyState& i = states_[k];
+        std::vector<label>& list = near_(ids_[k]);
+        for (const int m : bins_->neighbours(i.centre))
+        {
+            if (ids_[m] == ids_[k])
+            {
+                continue;
+            }
+            const fiberCore::bodyState& j = states_[m];
+            const Eigen::Vector3d cj
+            (
+                i.centre + bins_->minimumImage(j.centre - i.centre)
+            );
+            const scalar gap = fiberCore::segmentDistance
+            (
+                i.centre, i.axis, i.length, cj, j.axis, j.length
+            ).g.norm() - 0.5*(i.diameter + j.diameter);
+            if (gap < range)
+            {
+                list.push_back(m);
+                smallestGap_ = min(smallestGap_, gap/i.diameter);
+                touching_ += gap < parameters_.roughness;
+            }
+        }
+        for (const scalar s : {-0.5, 0.5})
+        {
+            const scalar z = i.centre(2) + s*i.length*i.axis(2);
+            const scalar gap = min(z - cloud_.box().zMin(),
+                cloud_.box().zMax() - z) - 0.5*i.diameter;
+            smallestGap_ = min(smallestGap_, gap/i.diameter);
+        }
+    }
+}
+
+
+void Foam::contactModels::roughContact::addTo
+(
+    const fiberParticle& p,
+    fiberCore::fiberMotionSystem& system
+) const
+{
+    const fiberCore::bodyState i = state(p);
+    for (const label m : near_[p.id()])
+    {
+        fiberCore::bodyState j = states_[m];
+        j.centre = i.centre + bins_->minimumImage(j.centre - i.centre);
+        fiberCore::addFiberContact
+        (
+            system, i, j, (j.centre - i.centre).normalized(), parameters_
+        );
+    }
+    fiberCore::addWallContacts
+    (
+        system, i, cloud_.box().zMin(), cloud_.box().zMax(), parameters_
+    );
+}
+
+
+void Foam::contactModels::roughContact::report() const
+{
+    Info<< "contact: F_c " << parameters_.forceScale << " N, "
+        << returnReduce(touching_, sumOp<label>())/2 << " touching pairs,"
+        << " smallest gap/D " << returnReduce(smallestGap_, minOp<scalar>())
+        << " (roughness/D " << parameters_.roughness/cloud_.fiberDiameter()
+        << ")" << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,151 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::contactModels::roughContact
+
+Description
+    Contacts of rough spherocylinders (fiberCore::fiberContact): the
+    continuous normal law with roughness delta and scale F_c from the fiber
+    means, friction and lubrication implicit in each fiber's velocities,
+    with each other and with both walls at both fiber ends.
+
+    F_c = 3/2 pi eta l w* + 1/2 rho D l w*_perp^2 (+ the magnetic term, zero
+    without magnetisation), w* the mean fiber-fluid slip of the previous
+    step, floored at a reference velocity (default: shear rate times l).
+
+    Neighbours: a cell list (bins at least l + D + outerGap wide) over the
+    local fibers and a halo of the other processors' fibers near this
+    processor's domain, with periodic images across the cyclic faces.
+
+    The normal law's linear branch has stiffness F_c/(2 delta); explicit in
+    the positions, it needs dt below about zeta/k (zeta the fiber's
+    smallest drag coefficient) or sqrt(m/k) without drag: maxDeltaT().
+
+    \verbatim
+        contact
+        {
+            type                roughContact;
+            roughness           5e-7;       // delta [m]
+            friction            0.3;        // mu_f
+            frictionLaw         coulomb;    // coulomb | paper
+            lubrication         reynolds;   // reynolds | paper | none
+            outerGap            5e-6;       // lubrication below this gap [m]
+            referenceVelocity   1e-3;       // floor of w* [m/s]; default
+                                            // shear rate times l
+        }
+    \endverbatim
+
+SourceFiles
+    roughContact.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef roughContact_H
+#define roughContact_H
+
+#include "contactModel.H"
+#include "fiberContact.H"
+#include "periodicBins.H"
+#include "boundBox.H"
+#include "Enum.H"
+#include "HashTable.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class roughContact Declaration
+\*---------------------------------------------------------------------------*/
+
+class roughContact
+:
+    public contactModel
+{
+    // Private Data
+
+        static const Enum<fiberCore::contactLaws::friction> frictionNames;
+
+        //- Laws and settings; forceScale is set each update()
+        fiberCore::contactParameters parameters_;
+
+        bool lubrication_;
+
+        scalar referenceVelocity_;
+
+        //- Every processor's domain
+        List<boundBox> procBoxes_;
+
+        //- Old states of the local and halo fibers, and their ids
+        std::vector<fiberCore::bodyState> states_;
+        std::vector<label> ids_;
+
+        //- Periodic separations of the fibers
+        autoPtr<fiberCore::periodicBins> bins_;
+
+        //- Per local fiber (by id): the states within contact range
+        HashTable<std::vector<label>, label, Hash<label>> near_;
+
+        //- This step's statistics: touching pairs, smallest gap over D
+        label touching_;
+        scalar smallestGap_;
+
+
+    // Private Member Functions
+
+        static fiberCore::bodyState state(const fiberParticle& p);
+
+        //- Add the other processors' fibers that can touch local ones
+        void exchangeHalo(const scalar reach);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("roughContact");
+
+
+    // Constructors
+
+        roughContact(const dictionary& dict, const fiberCloud& cloud);
+
+
+    // Member Functions
+
+        virtual bool walls() const
+        {
+            return true;
+        }
+
+        virtual scalar maxDeltaT() const;
+
+        virtual void update();
+
+        virtual void addTo
+        (
+            const fiberParticle& p,
+            fiberCore::fiberMotionSystem& system
+        ) const;
+
+        virtual void report() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace contactModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

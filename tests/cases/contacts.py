@@ -1,0 +1,137 @@
+#!/usr/bin/python3
+"""Test: contacts between fibers and with the walls (roughContact).
+
+  1. Two spanwise fibers (along y) in shear, 8 um apart in height (less
+     than a diameter), the upper one behind, without lubrication: it must
+     ride over the lower one, never overlapping deeper than the roughness,
+     and leave it farther apart in height than they started (the
+     irreversible shift of rough contacts; with lubrication on, it passes
+     at 1.7 um and returns to 7.92 um, nearly reversibly).
+     On two processors the same collision (across the processor boundary
+     and the cyclic faces, through the contact halo) gives the serial
+     trajectories to 1e-10.
+  2. A dense random pack (volume fraction 10%, 1590 fibers) under strong
+     gravity, whose contacts need sub-steps: a fluid step that would need
+     more sub-steps than allowed stops with the limit named and the step
+     that would do. (Left to settle, this pack overlaps by 0.38 D at the
+     bottom: the paper's F_c has no weight term, so a pile's load exceeds
+     it; the magnetic chain scenes will check dense packs.)
+"""
+
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_parallel, run_solver, set_linear_couette)
+from fiberfoam.foamFields import set_entry  # noqa: E402
+from fiberfoam.jeffery import read_history  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PROPERTIES = "constant/fiberCloudProperties"
+ROUGHNESS_OVER_D = 0.05
+CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
+           "frictionLaw coulomb; lubrication %s; outerGap %g; "
+           "referenceVelocity %g; }")
+
+
+def smallest_gaps(log):
+    with open(log) as f:
+        text = f.read()
+    gaps = [float(g) for g in re.findall(r"smallest gap/D ([-0-9.eE+]+)",
+                                         text)]
+    counts = [int(n) for n in re.findall(r"fiberCloud: (\d+) fibers", text)]
+    return np.array(gaps), counts
+
+
+def collision_case(name):
+    case = make_case(
+        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
+        [(PROPERTIES, "contact", CONTACT % (5e-7, "none", 0, 1e-3)),
+         (PROPERTIES, "bodyForce/type", "none"),
+         ("controlDict", "endTime", 0.6)])
+    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
+                "object fiberPositions; }\nfibers (\n"
+                "((3.0e-4 5e-4 4.96e-4) (0 1 0))\n"
+                "((2.7e-4 5e-4 5.04e-4) (0 1 0))\n);\n")
+    set_linear_couette(case)
+    return case
+
+
+def history(case):
+    return read_history(
+        os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
+
+
+def collision():
+    case = run_solver(collision_case("collide"))
+    gaps, _ = smallest_gaps(os.path.join(case, "log.fiberFoam"))
+    h = history(case)
+    # Separation in x by the minimum image across the cyclic faces
+    x = h["x"].reshape(-1, 2)
+    z = h["z"].reshape(-1, 2)
+    dx = (x[:, 1] - x[:, 0] + 5e-4) % 1e-3 - 5e-4
+    passed = dx[0] < 0 < dx[-1]
+    dz0, dz1 = z[0, 1] - z[0, 0], z[-1, 1] - z[-1, 0]
+    ok = (gaps.min() > -ROUGHNESS_OVER_D and passed and dz1 > dz0
+          and gaps.min() < ROUGHNESS_OVER_D)
+    print(f"collision in shear: smallest gap/D {gaps.min():.4f} (roughness"
+          f" {ROUGHNESS_OVER_D}), upper fiber passed {passed}, height "
+          f"difference {1e6 * dz0:.2f} -> {1e6 * dz1:.2f} um: "
+          f"{'PASS' if ok else 'FAIL'}")
+
+    parallel = history(run_parallel(collision_case("collideParallel"), 2))
+    difference = max(
+        np.abs(h[c] - parallel[c]).max() / np.abs(h[c]).max()
+        for c in ("x", "z", "U_x", "U_z", "omega_y"))
+    ok_parallel = difference < 1e-10
+    print(f"collision on two processors: max relative difference "
+          f"{difference:.2e} (tolerance 1e-10): "
+          f"{'PASS' if ok_parallel else 'FAIL'}")
+    return ok and ok_parallel
+
+
+def pack(name, extra=()):
+    entries = [
+        ("caseParameters", "Lx", 2.5e-4), ("caseParameters", "Ly", 2.5e-4),
+        ("caseParameters", "Lz", 2.5e-4), ("caseParameters", "Uwall", 0),
+        ("caseParameters", "nx", 4), ("caseParameters", "ny", 4),
+        ("caseParameters", "nz", 4),
+        (PROPERTIES, "fibers/length", 5e-5),
+        (PROPERTIES, "fibers/diameter", 5e-6),
+        (PROPERTIES, "initialFibers",
+         "{ type random; volumeFraction 0.1; seed 3; }"),
+        (PROPERTIES, "contact", CONTACT % (2.5e-7, "reynolds", 1e-6, 2e-3)),
+        (PROPERTIES, "bodyForce/g", "(0 0 -1000)"),
+        (PROPERTIES, "history/interval", 10),
+        ("controlDict", "endTime", 0.5),
+        ("controlDict", "writeInterval", 0.25)] + list(extra)
+    return make_case(os.path.join(HERE, "fiberBox"),
+                     os.path.join(HERE, "runs", name), entries)
+
+
+def too_stiff():
+    case = pack("tooStiff", [(PROPERTIES, "maxSubCycles", 2)])
+    result = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
+                            text=True, timeout=300)
+    output = result.stdout + result.stderr
+    ok = result.returncode != 0 and "maxSubCycles" in output \
+        and "need a cloud step below" in output
+    print(f"too stiff for the step: exit {result.returncode}, message "
+          f"names the limit {ok}: {'PASS' if ok else 'FAIL'}")
+    return ok
+
+
+def main():
+    results = [collision(), too_stiff()]
+    print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
+    return 0 if all(results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
