@@ -7,10 +7,15 @@ only) and two-way coupled, and the same case without fibers as the
 reference run. For each: fiber-steps per second of the cloud (its own
 timing, 'fiberCloud: ... took', summed over the steps), the cloud's share of
 the whole step, and the whole step's cost relative to the fluid-only run.
+With --contacts: the cost of roughContact (neighbour search, halo and
+laws) against N at a fixed volume fraction of 1% (the box grows with N),
+from the cloud's time with contacts minus without, per fiber and cloud
+sub-step, and the fitted exponent of cost against N (1 for a cell list).
+
 A benchmark, not a test: it prints figures and passes no verdict.
 
 Usage: benchmarks/fiberCloudBenchmark.py [--cells 16] [--steps 20]
-           [--numbers 1000 10000 100000]
+           [--numbers 1000 10000 100000] [--contacts]
 """
 
 import argparse
@@ -26,8 +31,17 @@ TEMPLATE = os.path.join(os.environ["FIBERFOAM_DIR"], "tests/cases/fiberBox")
 PROPERTIES = "constant/fiberCloudProperties"
 
 
-def run(name, cells, steps, number, coupling):
+CONTACT = ("{ type roughContact; roughness 1e-7; friction 0.3; "
+           "lubrication reynolds; outerGap 1e-6; }")
+
+
+def run(name, cells, steps, number, coupling, contact="{ type none; }",
+        side=1e-3):
     entries = [
+        ("caseParameters", "Lx", side), ("caseParameters", "Ly", side),
+        ("caseParameters", "Lz", side),
+        ("caseParameters", "Uwall", 10 * side),
+        (PROPERTIES, "contact", contact),
         ("caseParameters", "nx", cells), ("caseParameters", "ny", cells),
         ("caseParameters", "nz", cells),
         ("controlDict", "endTime", steps * 0.005),
@@ -45,11 +59,13 @@ def run(name, cells, steps, number, coupling):
     with open(os.path.join(case, "log.fiberFoam")) as f:
         log = f.read()
     cloud = sum(float(t) for t in re.findall(r"took ([0-9.eE+-]+) s", log))
+    sub = re.findall(r"(\d+) sub-steps", log)
+    sub_steps = int(sub[-1]) if sub else 1
     clock = [float(t) for t in re.findall(r"ExecutionTime = ([0-9.eE+-]+)",
                                           log)]
     # Time stepping only: from the first step's end to the last's
     total = clock[-1] - clock[0]
-    return cloud * (steps - 1) / steps, total
+    return cloud * (steps - 1) / steps, total, sub_steps
 
 
 def main():
@@ -58,9 +74,13 @@ def main():
     parser.add_argument("--steps", type=int, default=20)
     parser.add_argument("--numbers", type=int, nargs="+",
                         default=(1000, 10000, 100000))
-    args = parser.parse_args()
 
-    _, fluid = run("fluidOnly", args.cells, args.steps, 0, "oneWay")
+    parser.add_argument("--contacts", action="store_true")
+    args = parser.parse_args()
+    if args.contacts:
+        return contact_scaling(args)
+
+    _, fluid, _ = run("fluidOnly", args.cells, args.steps, 0, "oneWay")
     per_step_fluid = fluid / (args.steps - 1)
     print(f"mesh {args.cells}^3, {args.steps} steps; fluid-only step "
           f"{1e3 * per_step_fluid:.2f} ms (reference)")
@@ -68,11 +88,35 @@ def main():
           f"{'cloud share':>12} {'step / fluid-only':>18}")
     for number in args.numbers:
         for coupling in ("oneWay", "twoWay"):
-            cloud, total = run(f"N{number}_{coupling}", args.cells,
-                               args.steps, number, coupling)
+            cloud, total, _ = run(f"N{number}_{coupling}", args.cells,
+                                  args.steps, number, coupling)
             rate = number * (args.steps - 1) / max(cloud, 1e-12)
             print(f"{number:8d} {coupling:>9} {rate:14.3e} "
                   f"{cloud / total:12.1%} {total / fluid:18.2f}")
+    return 0
+
+
+def contact_scaling(args):
+    """Contact cost against N at 1% volume fraction."""
+    import numpy as np
+    print(f"roughContact at volume fraction 1%, {args.cells}^3 cells, "
+          f"{args.steps} steps")
+    print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} "
+          f"{'contact us/fiber/sub-step':>26}")
+    costs = []
+    for number in args.numbers:
+        side = (number * np.pi * 2e-6**2 * 2e-5 / 4 / 0.01) ** (1 / 3)
+        without, _, _ = run(f"C{number}_none", args.cells, args.steps,
+                            number, "oneWay", side=side)
+        with_, _, sub = run(f"C{number}_rough", args.cells, args.steps,
+                            number, "oneWay", CONTACT, side=side)
+        cost = max(with_ - without, 1e-12) / (args.steps - 1)
+        costs.append(cost)
+        print(f"{number:8d} {1e6 * side:9.0f} {sub:9d} "
+              f"{1e6 * cost / (number * sub):26.3f}")
+    slope = np.polyfit(np.log(args.numbers), np.log(costs), 1)[0]
+    print(f"fitted exponent of contact cost per step against N: {slope:.2f}"
+          " (sub-steps included)")
     return 0
 
 

@@ -43,8 +43,9 @@ def run(case, *command, log=None):
     """Run an OpenFOAM command in a case; raise with the log tail on error."""
     name = log or "log." + os.path.basename(command[0])
     with open(os.path.join(case, name), "w") as out:
-        status = subprocess.call(command, cwd=case, stdout=out,
-                                 stderr=subprocess.STDOUT)
+        status = subprocess.call(
+            command, cwd=case, stdout=out, stderr=subprocess.STDOUT,
+            env=dict(os.environ, PWD=os.path.abspath(case)))
     if status != 0:
         with open(os.path.join(case, name)) as f:
             tail = "".join(f.readlines()[-20:])
