@@ -1,0 +1,133 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    fiberCore::magneticCharges
+
+Description
+    "Magnetic Coulomb" model of magnetised fibers in a uniform field H0 e_H:
+    charges +-q, q = M S (z.e_H), S = pi D^2/4, at the ends c +- (l/2) z.
+    Two charges a, b (never the two poles of one fiber) act with
+
+        F_a = (mu0/4 pi) q_a q_b r/|r|^3,   r = r_a - r_b,
+
+    a fiber's force is the sum over its charge pairs and its torque follows
+    from the lever arms +-(l/2) z. The uniform field also turns each fiber
+    towards e_H: T = mu0 q l z x H0 e_H.
+
+    Ferromagnetic walls (mu -> infinity) at z = zMin and zMax: the image of
+    a charge q at height z is -q at its mirror point; between two walls the
+    images repeat, -q at 2 zMin - z + 2nH and +q at z + 2nH (H the gap);
+    'reflections' k keeps the images made by up to 2k + 1 reflections
+    (k = 0: the two first images).
+
+    Magnetisation laws for the fiber's M at field H0: constant; linear,
+    M = chi H0/(1 + N chi) with N the demagnetisation factor of the
+    equivalent prolate spheroid of aspect ratio l/D along its axis;
+    saturating, the linear law capped at M_s.
+
+SourceFiles
+    magneticCharges.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_magneticCharges_H
+#define fiberCore_magneticCharges_H
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <vector>
+
+namespace fiberCore
+{
+
+struct magneticPole
+{
+    Eigen::Vector3d position;
+    double charge;
+};
+
+
+struct magneticCharges
+{
+    //- Vacuum permeability [H/m]
+    static constexpr double mu0 = 4e-7*3.14159265358979323846;
+
+    //- Demagnetisation factor along the axis of a prolate spheroid of
+    //  aspect ratio r >= 1 (1/3 for a sphere, -> 0 for long rods)
+    static double demagnetisationFactor(double r);
+
+    //- Magnetisation: linear in H0 with susceptibility chi, the rod's
+    //  demagnetisation, capped at Ms (Ms <= 0: no cap)
+    static double linearMagnetisation
+    (
+        double chi,
+        double H0,
+        double aspectRatio,
+        double Ms
+    );
+
+    //- The two poles of a fiber (centre c, unit axis z, length l, diameter
+    //  D, magnetisation M) in the field direction eH
+    static std::array<magneticPole, 2> poles
+    (
+        const Eigen::Vector3d& c,
+        const Eigen::Vector3d& z,
+        double l,
+        double D,
+        double M,
+        const Eigen::Vector3d& eH
+    );
+
+    //- Force on charge a from charge b
+    static Eigen::Vector3d coulomb
+    (
+        const magneticPole& a,
+        const magneticPole& b
+    );
+
+    //- Add to F and T (about c) of a fiber with poles p, centre c, the
+    //  action of the source charges
+    static void addForceAndTorque
+    (
+        const std::array<magneticPole, 2>& p,
+        const Eigen::Vector3d& c,
+        const std::vector<magneticPole>& sources,
+        Eigen::Vector3d& F,
+        Eigen::Vector3d& T
+    );
+
+    //- The wall images of a pole between z = zMin and zMax, up to 2k + 1
+    //  reflections for k = reflections
+    static void addWallImages
+    (
+        const magneticPole& p,
+        double zMin,
+        double zMax,
+        int reflections,
+        std::vector<magneticPole>& images
+    );
+
+    //- Torque of the uniform field on a fiber: mu0 q l z x H0 e_H
+    static Eigen::Vector3d fieldTorque
+    (
+        const Eigen::Vector3d& z,
+        double l,
+        double D,
+        double M,
+        double H0,
+        const Eigen::Vector3d& eH
+    );
+};
+
+
+} // End namespace fiberCore
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,401 @@
+// Magnetic charges: Coulomb's law, coaxial rods, the third law over
+// periodic images, wall images, shift invariance, shell convergence,
+// magnetisation laws, and a magnetised fiber in shear against the analytic
+// rotation period and locked angle
+
+#include "magneticCharges.H"
+#include "spheroidDrag.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using Eigen::Vector3d;
+using namespace fiberCore;
+
+namespace
+{
+
+const double k = magneticCharges::mu0/(4*M_PI);
+const Vector3d ez(0, 0, 1);
+
+struct rod
+{
+    Vector3d c, z;
+};
+
+// Force and torque on rod i from rod j and j's periodic copies within
+// 'shells' of the minimum image (self copies for i == j), box L in x, y
+void periodicForce
+(
+    const std::vector<rod>& rods, const int i, const int j, const Vector3d& L,
+    const int shells, Vector3d& F, Vector3d& T
+)
+{
+    const double l = 1e-4, D = 1e-5, M = 1e5;
+    Vector3d d = rods[j].c - rods[i].c;
+    for (int c = 0; c < 2; ++c)
+    {
+        d(c) -= L(c)*std::round(d(c)/L(c));
+    }
+    std::vector<magneticPole> sources;
+    for (int nx = -shells; nx <= shells; ++nx)
+    {
+        for (int ny = -shells; ny <= shells; ++ny)
+        {
+            if (i == j && nx == 0 && ny == 0)
+            {
+                continue;
+            }
+            const Vector3d cj = rods[i].c + d + Vector3d(nx*L(0), ny*L(1), 0);
+            for (const magneticPole& p :
+                 magneticCharges::poles(cj, rods[j].z, l, D, M, ez))
+            {
+                sources.push_back(p);
+            }
+        }
+    }
+    magneticCharges::addForceAndTorque
+    (
+        magneticCharges::poles(rods[i].c, rods[i].z, l, D, M, ez),
+        rods[i].c, sources, F, T
+    );
+}
+
+std::vector<rod> randomRods
+(
+    const int n, const Vector3d& L, const unsigned seed, const bool alongField
+)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<rod> rods;
+    for (int i = 0; i < n; ++i)
+    {
+        const Vector3d c(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
+        const Vector3d z(u(gen) - 0.5, u(gen) - 0.5, u(gen));
+        rods.push_back({c, alongField ? ez : Vector3d(z.normalized())});
+    }
+    return rods;
+}
+
+} // End anonymous namespace
+
+
+TEST(magneticCharges, coulombsLaw)
+{
+    const magneticPole a{Vector3d(0, 0, 0), 2e-9};
+    const magneticPole b{Vector3d(3e-6, 4e-6, 0), -1e-9};
+    const Vector3d F = magneticCharges::coulomb(a, b);
+    EXPECT_NEAR(F.norm()/(k*2e-18/25e-12), 1, 1e-14);
+    EXPECT_GT(F.dot(b.position - a.position), 0);    // unlike: attract
+    EXPECT_LT((F + magneticCharges::coulomb(b, a)).norm(), 1e-14*F.norm());
+}
+
+TEST(magneticCharges, coaxialRodsAttractAsTheFourTermSum)
+{
+    const double l = 1e-4, D = 1e-5, M = 1e5;
+    const double q = M*M_PI*D*D/4;
+    for (const double s : {1.05e-4, 1.5e-4, 3e-4, 1e-2})
+    {
+        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
+        const auto pj = magneticCharges::poles(s*ez, ez, l, D, M, ez);
+        magneticCharges::addForceAndTorque
+        (
+            magneticCharges::poles(Vector3d::Zero(), ez, l, D, M, ez),
+            Vector3d::Zero(), {pj[0], pj[1]}, F, T
+        );
+        const double expected = k*q*q
+           *(-2/(s*s) + 1/((s - l)*(s - l)) + 1/((s + l)*(s + l)));
+        EXPECT_NEAR(F(2)/expected, 1, 1e-9) << "s " << s;
+        EXPECT_GT(F(2), 0) << "s " << s;          // towards j: chains
+        EXPECT_LT(T.norm(), 1e-25);
+        if (s > 1e-3)
+        {
+            // Far field: two dipoles m = q l, F = 6 k m^2/s^4
+            EXPECT_NEAR(F(2)/(6*k*q*q*l*l/std::pow(s, 4)), 1, 1e-3);
+        }
+    }
+}
+
+TEST(magneticCharges, thirdLawOverRealAndPeriodicPairs)
+{
+    const Vector3d L(1e-3, 8e-4, 1e-3);
+    const std::vector<rod> rods = randomRods(20, L, 9, false);
+    Vector3d total = Vector3d::Zero();
+    double scale = 0;
+    for (int i = 0; i < 20; ++i)
+    {
+        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
+        for (int j = 0; j < 20; ++j)
+        {
+            periodicForce(rods, i, j, L, 2, F, T);
+        }
+        total += F;
+        scale = std::max(scale, F.norm());
+    }
+    EXPECT_LT(total.norm(), 1e-12*scale);
+}
+
+TEST(magneticCharges, ferromagneticWallAttractsAFiberStandingNearIt)
+{
+    const double l = 1e-4, D = 1e-5, M = 1e5, H = 1e-3;
+    const std::vector<rod> rods
+    {
+        {Vector3d(2e-4, 5e-4, 1e-4), ez},
+        {Vector3d(6e-4, 5e-4, 5e-4), ez}
+    };
+    for (const int reflections : {0, 1, 3})
+    {
+        // Two fibers along the field; the total force is the images' pull
+        Vector3d total = Vector3d::Zero(), images = Vector3d::Zero();
+        for (int i = 0; i < 2; ++i)
+        {
+            std::vector<magneticPole> real, mirrored;
+            for (int j = 0; j < 2; ++j)
+            {
+                for (const magneticPole& p :
+                     magneticCharges::poles(rods[j].c, rods[j].z, l, D, M, ez))
+                {
+                    if (j != i)
+                    {
+                        real.push_back(p);
+                    }
+                    magneticCharges::addWallImages
+                    (
+                        p, 0, H, reflections, mirrored
+                    );
+                }
+            }
+            const auto pi =
+                magneticCharges::poles(rods[i].c, rods[i].z, l, D, M, ez);
+            Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
+            Vector3d Fi = Vector3d::Zero(), Ti = Vector3d::Zero();
+            magneticCharges::addForceAndTorque(pi, rods[i].c, real, F, T);
+            magneticCharges::addForceAndTorque
+            (
+                pi, rods[i].c, mirrored, Fi, Ti
+            );
+            if (i == 0)
+            {
+                // 0.05 mm from the bottom wall: pulled down
+                EXPECT_LT(Fi(2), 0) << "reflections " << reflections;
+            }
+            total += F + Fi;
+            images += Fi;
+        }
+        EXPECT_LT((total - images).norm(), 1e-12*images.norm());
+    }
+}
+
+TEST(magneticCharges, wallImagesAlternateAndRepeat)
+{
+    std::vector<magneticPole> images;
+    magneticCharges::addWallImages
+    (
+        {Vector3d(0, 0, 0.3), 1.0}, 0, 1, 1, images
+    );
+    // Orders 1 and 3: -q at -0.3, 1.7 (first), +q at 2.3, -1.7 (second),
+    // -q at -2.3, 3.7 (third)
+    std::vector<std::pair<double, double>> expected
+    {
+        {-0.3, -1}, {1.7, -1}, {2.3, 1}, {-1.7, 1}, {-2.3, -1}, {3.7, -1}
+    };
+    EXPECT_EQ(images.size(), expected.size());
+    for (const auto& e : expected)
+    {
+        int found = 0;
+        for (const magneticPole& p : images)
+        {
+            found += std::abs(p.position(2) - e.first) < 1e-14
+                && p.charge == e.second;
+        }
+        EXPECT_EQ(found, 1) << "image at " << e.first;
+    }
+}
+
+TEST(magneticCharges, shiftedFibersFeelTheSameForces)
+{
+    // Images chosen relative to each fiber: a common shift, wrapped across
+    // the cyclic faces, changes nothing
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const std::vector<rod> rods = randomRods(8, L, 4, false);
+    std::vector<rod> shifted;
+    const Vector3d shift(0.37e-3, 0.81e-3, 0);
+    for (const rod& r : rods)
+    {
+        Vector3d c = r.c + shift;
+        for (int d = 0; d < 2; ++d)
+        {
+            c(d) -= L(d)*std::floor(c(d)/L(d));
+        }
+        shifted.push_back({c, r.z});
+    }
+    for (int i = 0; i < 8; ++i)
+    {
+        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
+        Vector3d Fs = Vector3d::Zero(), Ts = Vector3d::Zero();
+        for (int j = 0; j < 8; ++j)
+        {
+            periodicForce(rods, i, j, L, 3, F, T);
+            periodicForce(shifted, i, j, L, 3, Fs, Ts);
+        }
+        EXPECT_LT((F - Fs).norm(), 1e-9*F.norm());
+        EXPECT_LT((T - Ts).norm(), 1e-9*T.norm());
+    }
+}
+
+TEST(magneticCharges, shellSumConverges)
+{
+    // Fibers along the field in a slab periodic in x and y: the force from
+    // more shells of copies settles
+    const Vector3d L(5e-4, 5e-4, 1e-3);
+    const std::vector<rod> rods = randomRods(6, L, 2, true);
+    std::vector<double> forces;
+    for (const int shells : {2, 4, 8, 16})
+    {
+        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
+        for (int j = 0; j < 6; ++j)
+        {
+            periodicForce(rods, 0, j, L, shells, F, T);
+        }
+        forces.push_back(F(2));
+    }
+    const double d1 = std::abs(forces[1] - forces[0]);
+    const double d3 = std::abs(forces[3] - forces[2]);
+    EXPECT_LT(d3, 0.25*d1);
+    EXPECT_LT(d3, 1e-2*std::abs(forces[3]));
+}
+
+TEST(magneticCharges, demagnetisationAndMagnetisationLaws)
+{
+    EXPECT_NEAR(magneticCharges::demagnetisationFactor(1), 1.0/3, 1e-15);
+    // Series and closed form agree across their switch
+    const double r = 1/std::sqrt(1 - 1e-2);
+    EXPECT_NEAR
+    (
+        magneticCharges::demagnetisationFactor(r*(1 + 1e-12)),
+        magneticCharges::demagnetisationFactor(r*(1 - 1e-12)),
+        1e-11
+    );
+    // Long rods: N ~ (ln(2r) - 1)/r^2
+    const double rl = 1000;
+    EXPECT_NEAR
+    (
+        magneticCharges::demagnetisationFactor(rl)
+       /((std::log(2*rl) - 1)/(rl*rl)),
+        1, 1e-3
+    );
+    // chi -> infinity: M -> H0/N; the cap holds; no field, no magnetisation
+    EXPECT_NEAR
+    (
+        magneticCharges::linearMagnetisation(1e12, 1e3, 10, 0)
+       *magneticCharges::demagnetisationFactor(10)/1e3,
+        1, 1e-6
+    );
+    EXPECT_EQ
+    (
+        magneticCharges::linearMagnetisation(1e9, 1e5, 10, 1.7e6), 1.7e6
+    );
+    EXPECT_EQ(magneticCharges::linearMagnetisation(100, 0, 10, 1.7e6), 0);
+}
+
+namespace
+{
+
+// One fiber in the flow-gradient plane of simple shear with the field
+// along the gradient, for a given K/K_c: the period of its rotation (0
+// when it locks) and its final angle from the flow direction
+void magnetisedFiberInShear
+(
+    const double KoverKc, double& period, double& theta
+)
+{
+    const double eta = 0.1, gammaDot = 10, l = 1e-4, D = 1e-5, H0 = 1e3;
+    const fiberShape shape(l, D, 1e-3);
+    const spheroidDrag drag(shape, eta);
+    const double re = shape.spheroidAspectRatio();
+    const double a = shape.a();
+    const double YC = shape.resistance().YC();
+    const double Kc = 2*gammaDot*re/(re*re + 1);
+    // K = mu0 M S l H0/(8 pi eta a^3 Y_C)
+    const double M = KoverKc*Kc*8*M_PI*eta*a*a*a*YC
+       /(magneticCharges::mu0*M_PI*D*D/4*l*H0);
+    localFlow flow
+    {
+        Vector3d::Zero(), Vector3d(0, 0.5*gammaDot, 0),
+        Eigen::Matrix3d::Zero()
+    };
+    flow.E(0, 2) = flow.E(2, 0) = 0.5*gammaDot;
+    Vector3d z(1, 0, 0), v = Vector3d::Zero(), omega = Vector3d::Zero();
+    const double dt = 1e-3;
+    std::vector<double> crossings;
+    double t = 0;
+    for (int step = 0; step < 100000 && crossings.size() < 3; ++step)
+    {
+        // Midpoint orientation scheme
+        const Vector3d v0 = v, omega0 = omega;
+        Vector3d zLaw = z;
+        for (int pass = 0; pass < 2; ++pass)
+        {
+            v = v0;
+            omega = omega0;
+            fiberMotionSystem system;
+            system.addInertia(shape, z, v0, omega0, dt);
+            drag.addTo(system, zLaw, flow);
+            system.addTorque
+            (
+                magneticCharges::fieldTorque(zLaw, l, D, M, H0, ez)
+            );
+            system.solve(v, omega);
+            zLaw = rotateAxis(z, omega, 0.5*dt);
+        }
+        const double z0 = z(2)*z(0);
+        z = rotateAxis(z, omega, dt);
+        t += dt;
+        const double z1 = z(2)*z(0);
+        if (z0 > 0 && z1 <= 0 && std::abs(z(0)) > 0.5)
+        {
+            crossings.push_back(t - dt*z1/(z1 - z0));
+        }
+    }
+    // Crossings of the flow direction come every half turn
+    period = crossings.size() >= 3 ? 2*(crossings[2] - crossings[1]) : 0;
+    theta = std::atan2(z(2), z(0));
+}
+
+} // End anonymous namespace
+
+
+TEST(magneticCharges, fiberInShearRotatesOrLocksAsTheAnalyticModel)
+{
+    const double gammaDot = 10;
+    const fiberShape shape(1e-4, 1e-5, 1e-3);
+    const double re = shape.spheroidAspectRatio();
+    const double A = gammaDot*re*re/(re*re + 1), B = gammaDot/(re*re + 1);
+    const double Kc = 2*gammaDot*re/(re*re + 1);
+    for (const double KoverKc : {0.0, 0.5, 0.8})
+    {
+        double period, theta;
+        magnetisedFiberInShear(KoverKc, period, theta);
+        const double K = KoverKc*Kc;
+        const double expected = 2*M_PI/std::sqrt(A*B - 0.25*K*K);
+        EXPECT_NEAR(period/expected, 1, 1e-3) << "K/Kc " << KoverKc;
+    }
+    for (const double KoverKc : {1.5, 3.0})
+    {
+        double period, theta;
+        magnetisedFiberInShear(KoverKc, period, theta);
+        const double K = KoverKc*Kc;
+        const double s = re*re + 1;
+        const double tanStar =
+            (K*s + std::sqrt(K*K*s*s - 4*gammaDot*gammaDot*re*re))
+           /(2*gammaDot*re*re);
+        EXPECT_EQ(period, 0) << "K/Kc " << KoverKc;
+        // The fiber's line, modulo pi
+        const double line = std::fmod(theta + 2*M_PI, M_PI);
+        EXPECT_NEAR(line/std::atan(tanStar), 1, 1e-3) << "K/Kc " << KoverKc;
+    }
+}
