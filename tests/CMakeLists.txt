@@ -34,7 +34,7 @@ target_link_libraries(fiberCoreTests fiberCore GTest::gtest_main)
 gtest_discover_tests(fiberCoreTests TEST_PREFIX "unit.")
 
 # Validation cases: each Allrun exits non-zero when a tolerance is missed
-foreach(case couetteStartup jefferyOrbit pulledFiber)
+foreach(case couetteStartup jefferyOrbit pulledFiber magneticFiberShear)
     add_test(NAME validation.${case}
              COMMAND ${FIBERFOAM_DIR}/validation/${case}/Allrun)
     set_tests_properties(validation.${case} PROPERTIES

@@ -46,3 +46,15 @@ def measured_period(t, angle):
         raise ValueError("fewer than two half turns recorded")
     times = [np.interp(-kk * np.pi, angle[::-1], t[::-1]) for kk in k]
     return 2 * (times[-1] - times[0]) / (k[-1] - k[0])
+
+
+def resistance(re):
+    """X_A, Y_A, Y_C of a prolate spheroid of aspect ratio re (closed
+    forms; re well above 1)."""
+    e = np.sqrt(1 - 1 / re**2)
+    L = np.log((1 + e) / (1 - e))
+    D1 = -2 * e + (1 + e**2) * L
+    XA = 8 / 3 * e**3 / D1
+    YA = 16 / 3 * e**3 / (2 * e + (3 * e**2 - 1) * L)
+    YC = 4 / 3 * e**3 * (2 - e**2) / D1
+    return XA, YA, YC

@@ -27,7 +27,8 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_solver  # noqa: E402
 from fiberfoam.foamFields import read_dictionary_scalars  # noqa: E402
-from fiberfoam.jeffery import cox_aspect_ratio, read_history  # noqa: E402
+from fiberfoam.jeffery import (  # noqa: E402
+    cox_aspect_ratio, read_history, resistance)
 from fiberfoam.verdict import Verdict  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -35,14 +36,6 @@ PROPERTIES = "constant/fiberCloudProperties"
 RULE = 0.5          # two-way: l/dx at most this keeps the error below 5%
 MAX_DIFFUSION = 25  # nu dt/dx^2 above ~100 made PISO unstable with the
                     # concentrated force on the 32^3 mesh
-
-
-def resistance(e):
-    """X_A, Y_A of a prolate spheroid of eccentricity e (closed forms)."""
-    L = np.log((1 + e) / (1 - e))
-    XA = 8 / 3 * e**3 / (-2 * e + (1 + e**2) * L)
-    YA = 16 / 3 * e**3 / (2 * e + (3 * e**2 - 1) * L)
-    return XA, YA
 
 
 def expected(case, axis):
@@ -56,7 +49,7 @@ def expected(case, axis):
     rho, eta = transport["rho"], transport["rho"] * transport["nu"]
     F = (fibers["density"] - rho) * np.pi * D**2 * l / 4 * 50.0
     re = cox_aspect_ratio(l / D)
-    XA, YA = resistance(np.sqrt(1 - 1 / re**2))
+    XA, YA, _ = resistance(re)
     v0 = F / (6 * np.pi * eta * 0.5 * l * (XA if axis == "parallel" else YA))
     L, z = box["Lz"], 0.5 * box["Lz"]
     u_plane = F * z * (L - z) / (eta * L * box["Lx"] * box["Ly"])

@@ -280,6 +280,7 @@ void Foam::fiberCloud::evolveFiber
         }
         hydrodynamics_->addTo(shape, zLaw, flow, system);
         contact_->addTo(p, system);
+        magnetic_->addTo(p, zLaw, system);
         system.addForce(Fbody);
         system.solve(v, omega);
     };
@@ -387,6 +388,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         *this);
     bodyForce_ = bodyForceModel::New(dict_.subDict("bodyForce"), *this);
     coupling_ = couplingModel::New(dict_.subDict("coupling"), *this);
+    magnetic_ = magneticModel::New(dict_.subDict("magnetic"), *this);
     contact_ = contactModel::New(dict_.subDict("contact"), *this);
 
     if (!particleInertia_ && !hydrodynamics_->active())
@@ -444,6 +446,7 @@ void Foam::fiberCloud::evolve()
     torqueOnFibers_ = Zero;
 
     // Sub-steps where the contact stiffness needs a shorter step
+    magnetic_->update();
     contact_->update();
     const label nSub = label(std::ceil(dt/contact_->maxDeltaT() - SMALL));
     if (nSub > maxSubCycles_)
@@ -464,6 +467,7 @@ void Foam::fiberCloud::evolve()
     {
         if (sub)
         {
+            magnetic_->update();
             contact_->update();
         }
         sampling_->update(U_);

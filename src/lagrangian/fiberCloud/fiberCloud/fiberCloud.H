@@ -48,6 +48,7 @@ SourceFiles
 #include "fiberInjectionModel.H"
 #include "samplingModel.H"
 #include "contactModel.H"
+#include "magneticModel.H"
 #include "fiberHistory.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -105,6 +106,7 @@ private:
         autoPtr<hydrodynamicModel> hydrodynamics_;
         autoPtr<bodyForceModel> bodyForce_;
         autoPtr<couplingModel> coupling_;
+        autoPtr<magneticModel> magnetic_;
         autoPtr<contactModel> contact_;
 
         //- Most cloud sub-steps per fluid step that contacts may ask for
@@ -190,6 +192,10 @@ public:
             label nFibers() const;
 
             scalar shearRate() const { return shearRate_; }
+            scalar magnetisation() const
+            {
+                return magnetic_->magnetisation();
+            }
             scalar meanSlip() const { return meanSlip_; }
             scalar meanPerpendicularSlip() const
             {

@@ -252,7 +252,7 @@ void Foam::contactModels::roughContact::update()
         D,
         max(cloud_.meanSlip(), referenceVelocity_),
         max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
-        0
+        cloud_.magnetisation()
     );
 
     states_.clear();

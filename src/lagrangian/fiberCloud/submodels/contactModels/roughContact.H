@@ -14,9 +14,9 @@ Description
     means, friction and lubrication implicit in each fiber's velocities,
     with each other and with both walls at both fiber ends.
 
-    F_c = 3/2 pi eta l w* + 1/2 rho D l w*_perp^2 (+ the magnetic term, zero
-    without magnetisation), w* the mean fiber-fluid slip of the previous
-    step, floored at a reference velocity (default: shear rate times l).
+    F_c = 3/2 pi eta l w* + 1/2 rho D l w*_perp^2 + (mu0/4 pi)(pi^2/16) M^2
+    D^2, w* the mean fiber-fluid slip of the previous step, floored at a
+    reference velocity (default: shear rate times l), M the magnetisation.
 
     Neighbours: a cell list (bins at least l + D + outerGap wide) over the
     local fibers and a halo of the other processors' fibers near this

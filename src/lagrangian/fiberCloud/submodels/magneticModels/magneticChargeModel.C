@@ -1,0 +1,268 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "magneticChargeModel.H"
+#include "fiberCloud.H"
+#include "eigenConversion.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace magneticModels
+{
+    defineTypeNameAndDebug(magneticChargeModel, 0);
+    addToRunTimeSelectionTable(magneticModel, magneticChargeModel, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
+(
+    const dictionary& dict
+) const
+{
+    const dictionary& law = dict.subDict("magnetisation");
+    const word type(law.get<word>("type"));
+    if (type == "constant")
+    {
+        return law.get<scalar>("M");
+    }
+    if (type != "linear" && type != "saturating")
+    {
+        FatalIOErrorInFunction(law)
+            << "magnetisation type " << type << " is not one of: constant"
+            << " (M), linear (susceptibility), saturating (susceptibility,"
+            << " saturation)" << exit(FatalIOError);
+    }
+    const scalar chi = law.get<scalar>("susceptibility");
+    const scalar Ms = type == "saturating" ? law.get<scalar>("saturation") : 0;
+    if (chi <= 0 || (type == "saturating" && Ms <= 0))
+    {
+        FatalIOErrorInFunction(law)
+            << "susceptibility and saturation must be positive"
+            << exit(FatalIOError);
+    }
+    return fiberCore::magneticCharges::linearMagnetisation
+    (
+        chi, H0_, cloud_.fiberLength()/cloud_.fiberDiameter(), Ms
+    );
+}
+
+
+void Foam::magneticModels::magneticChargeModel::addSources
+(
+    const FixedList<scalar, 9>& j,
+    const Eigen::Vector3d& cj,
+    std::vector<fiberCore::magneticPole>& sources
+) const
+{
+    for
+    (
+        const fiberCore::magneticPole& pole
+      : fiberCore::magneticCharges::poles
+        (
+            cj, Eigen::Vector3d(j[4], j[5], j[6]), j[7], j[8], M_,
+            toEigen(direction_)
+        )
+    )
+    {
+        sources.push_back(pole);
+        if (wallImages_)
+        {
+            fiberCore::magneticCharges::addWallImages
+            (
+                pole, cloud_.box().zMin(), cloud_.box().zMax(),
+                reflections_, sources
+            );
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::magneticModels::magneticChargeModel::magneticChargeModel
+(
+    const dictionary& dict,
+    const fiberCloud& cloud
+)
+:
+    magneticModel(dict, cloud),
+    H0_(dict.get<scalar>("H0")),
+    direction_(dict.get<vector>("direction")),
+    M_(0),
+    fieldTorque_(dict.get<bool>("fieldTorque")),
+    shells_(dict.get<label>("periodicShells")),
+    wallImages_(dict.get<bool>("wallImages")),
+    reflections_(dict.getOrDefault<label>("reflections", 1)),
+    cutoff_(dict.getOrDefault<scalar>("cutoff", 0))
+{
+    if (mag(direction_) == 0 || H0_ < 0 || shells_ < 0 || reflections_ < 0
+     || cutoff_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "direction must be non-zero; H0, periodicShells, reflections"
+            << " and cutoff not negative" << exit(FatalIOError);
+    }
+    direction_ /= mag(direction_);
+    if (wallImages_ && mag(direction_ ^ vector(0, 0, 1)) > 1e-9)
+    {
+        FatalIOErrorInFunction(dict)
+            << "wallImages true models walls of infinite permeability, which"
+            << " is consistent only with a field normal to them: direction "
+            << direction_ << " has a part along the walls; set direction"
+            << " (0 0 1) or wallImages false" << exit(FatalIOError);
+    }
+    M_ = readMagnetisation(dict);
+    Info<< "    magnetisation M = " << M_ << " A/m at H0 = " << H0_ << " A/m"
+        << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::magneticModels::magneticChargeModel::update()
+{
+    List<List<FixedList<scalar, 9>>> procFibers(Pstream::nProcs());
+    List<FixedList<scalar, 9>>& mine = procFibers[Pstream::myProcNo()];
+    mine.setSize(cloud_.size());
+    label i = 0;
+    for (const fiberParticle& p : cloud_)
+    {
+        const vector c(p.position());
+        mine[i++] = FixedList<scalar, 9>
+        ({
+            scalar(p.id()), c.x(), c.y(), c.z(), p.axis().x(), p.axis().y(),
+            p.axis().z(), p.length(), p.diameter()
+        });
+    }
+    Pstream::gatherList(procFibers);
+    Pstream::scatterList(procFibers);
+    fibers_ = ListListOps::combine<List<FixedList<scalar, 9>>>
+    (
+        procFibers, accessOp<List<FixedList<scalar, 9>>>()
+    );
+
+    const vector& L = cloud_.box().L();
+    bins_.clear();
+    if (cutoff_ > 0 && cutoff_ < 0.5*min(L.x(), L.y()))
+    {
+        bins_.reset
+        (
+            new fiberCore::periodicBins
+            (
+                toEigen(cloud_.box().origin()), toEigen(L), cutoff_,
+                {true, true, false}
+            )
+        );
+        forAll(fibers_, j)
+        {
+            bins_->insert
+            (
+                j, Eigen::Vector3d(fibers_[j][1], fibers_[j][2], fibers_[j][3])
+            );
+        }
+    }
+}
+
+
+void Foam::magneticModels::magneticChargeModel::addTo
+(
+    const fiberParticle& p,
+    const fiberCore::vector3& axis,
+    fiberCore::fiberMotionSystem& system
+) const
+{
+    const Eigen::Vector3d ci(toEigen(p.position()));
+    const Eigen::Vector3d zi(toEigen(p.axis()));
+    const vector& L = cloud_.box().L();
+
+    std::vector<fiberCore::magneticPole> sources;
+    auto minimumImage = [&](const FixedList<scalar, 9>& j)
+    {
+        Eigen::Vector3d d(j[1] - ci(0), j[2] - ci(1), j[3] - ci(2));
+        d(0) -= L.x()*std::round(d(0)/L.x());
+        d(1) -= L.y()*std::round(d(1)/L.y());
+        return d;
+    };
+
+    if (bins_.valid())
+    {
+        for (const int j : bins_->neighbours(ci))
+        {
+            const Eigen::Vector3d d(minimumImage(fibers_[j]));
+            if (label(fibers_[j][0]) != p.id() && d.norm() <= cutoff_)
+            {
+                addSources(fibers_[j], ci + d, sources);
+            }
+        }
+    }
+    else
+    {
+        for (const FixedList<scalar, 9>& j : fibers_)
+        {
+            const Eigen::Vector3d d(minimumImage(j));
+            const bool self = label(j[0]) == p.id();
+            for (label nx = -shells_; nx <= shells_; ++nx)
+            {
+                for (label ny = -shells_; ny <= shells_; ++ny)
+                {
+                    const Eigen::Vector3d dn
+                    (
+                        d + Eigen::Vector3d(nx*L.x(), ny*L.y(), 0)
+                    );
+                    if
+                    (
+                        !(self && nx == 0 && ny == 0)
+                     && (cutoff_ == 0 || dn.norm() <= cutoff_)
+                    )
+                    {
+                        addSources(j, ci + dn, sources);
+                    }
+                }
+            }
+        }
+    }
+
+    // The fiber's own wall images
+    const auto poles = fiberCore::magneticCharges::poles
+    (
+        ci, zi, p.length(), p.diameter(), M_, toEigen(direction_)
+    );
+    if (wallImages_)
+    {
+        for (const fiberCore::magneticPole& pole : poles)
+        {
+            fiberCore::magneticCharges::addWallImages
+            (
+                pole, cloud_.box().zMin(), cloud_.box().zMax(), reflections_,
+                sources
+            );
+        }
+    }
+
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+    fiberCore::magneticCharges::addForceAndTorque(poles, ci, sources, F, T);
+    if (fieldTorque_)
+    {
+        T += fiberCore::magneticCharges::fieldTorque
+        (
+            axis, p.length(), p.diameter(), M_, H0_, toEigen(direction_)
+        );
+    }
+    system.addForce(F);
+    system.addTorque(T);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::magneticModel
+
+Description
+    Run-time selectable magnetic forces and torques on the fibers, explicit
+    in the motion system (they depend on positions and axes only).
+    update() gathers the step's sources (every fiber's poles and their
+    images); addTo() adds one fiber's force and torque.
+
+    \verbatim
+        magnetic
+        {
+            type    magneticCharges;    // magneticCharges | none
+        }
+    \endverbatim
+
+SourceFiles
+    magneticModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef magneticModel_H
+#define magneticModel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "fiberMotionSystem.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class fiberCloud;
+class fiberParticle;
+
+/*---------------------------------------------------------------------------*\
+                        Class magneticModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class magneticModel
+{
+protected:
+
+    // Protected Data
+
+        const fiberCloud& cloud_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("magneticModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        magneticModel,
+        dictionary,
+        (const dictionary& dict, const fiberCloud& cloud),
+        (dict, cloud)
+    );
+
+
+    // Constructors
+
+        magneticModel(const dictionary& dict, const fiberCloud& cloud);
+
+        //- Select from the dictionary's type
+        static autoPtr<magneticModel> New
+        (
+            const dictionary& dict,
+            const fiberCloud& cloud
+        );
+
+
+    //- Destructor
+    virtual ~magneticModel() = default;
+
+
+    // Member Functions
+
+        //- The fibers' magnetisation [A/m]
+        virtual scalar magnetisation() const = 0;
+
+        //- Gather the step's sources
+        virtual void update() = 0;
+
+        //- Add a fiber's magnetic force and torque; the field torque at
+        //  the axis the laws are evaluated at
+        virtual void addTo
+        (
+            const fiberParticle& p,
+            const fiberCore::vector3& axis,
+            fiberCore::fiberMotionSystem& system
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::magneticModels::noMagnetic
+
+Description
+    Unmagnetised fibers.
+
+SourceFiles
+    noMagnetic.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef noMagnetic_H
+#define noMagnetic_H
+
+#include "magneticModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace magneticModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class noMagnetic Declaration
+\*---------------------------------------------------------------------------*/
+
+class noMagnetic
+:
+    public magneticModel
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        noMagnetic(const dictionary& dict, const fiberCloud& cloud);
+
+
+    // Member Functions
+
+        virtual scalar magnetisation() const
+        {
+            return 0;
+        }
+
+        virtual void update()
+        {}
+
+        virtual void addTo
+        (
+            const fiberParticle&,
+            const fiberCore::vector3&,
+            fiberCore::fiberMotionSystem&
+        ) const
+        {}
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace magneticModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""Validation: one magnetised fiber in shear, the field along the gradient.
+
+A fiber (l/D = 10) in the flow-gradient plane of the settled shear box
+(gammaDot = 10 1/s), field H0 along z, no images, field torque on, small
+Reynolds and Stokes numbers. With theta its angle from the flow direction,
+
+    dtheta/dt = -(A sin^2 theta + B cos^2 theta) + K sin theta cos theta,
+
+A = gammaDot re^2/(re^2 + 1), B = gammaDot/(re^2 + 1),
+K = mu0 M S l H0/(8 pi eta a^3 Y_C). Below K_c = 2 gammaDot re/(re^2 + 1)
+it rotates with period 2 pi/sqrt(AB - K^2/4); above, it locks at
+tan theta* = [K(re^2+1) + sqrt(K^2 (re^2+1)^2 - 4 gammaDot^2 re^2)]/
+(2 gammaDot re^2).
+
+  One-way: periods for K/K_c = 0, 0.5, 0.8 and locked angles for 1.5, 3,
+  each within 1% (of the period, of theta*).
+  Two-way (inertia-free fiber): the locked fiber's torque goes into the
+  fluid and disturbs the flow it samples; the error of theta* at K/K_c = 3
+  is printed against l/dx on three meshes.
+
+Writes magneticFiberShear.png and ends with the verdict line.
+"""
+
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.jeffery import (  # noqa: E402
+    cox_aspect_ratio, flow_gradient_angle, measured_period, read_history,
+    resistance)
+from fiberfoam.verdict import Verdict  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PROPERTIES = "constant/fiberCloudProperties"
+GAMMA_DOT, L_FIBER, D_FIBER, ETA, H0 = 10.0, 1e-4, 1e-5, 0.096, 1000.0
+MU0 = 4e-7 * np.pi
+
+
+def model(ratio):
+    """A, B, K, K_c for K/K_c = ratio, and the magnetisation giving it."""
+    re = cox_aspect_ratio(L_FIBER / D_FIBER)
+    s = re**2 + 1
+    A, B, Kc = GAMMA_DOT * re**2 / s, GAMMA_DOT / s, 2 * GAMMA_DOT * re / s
+    K = ratio * Kc
+    a = 0.5 * L_FIBER
+    _, _, YC = resistance(re)
+    M = K * 8 * np.pi * ETA * a**3 * YC / (MU0 * np.pi * D_FIBER**2 / 4
+                                            * L_FIBER * H0)
+    return re, A, B, K, Kc, M
+
+
+def theory_angle(t, ratio):
+    """theta(t) of the model from theta = 0 (RK4 on a fine grid)."""
+    _, A, B, K, _, _ = model(ratio)
+    f = lambda th: -(A * np.sin(th)**2 + B * np.cos(th)**2) \
+        + K * np.sin(th) * np.cos(th)
+    grid = np.linspace(0, t.max(), 20001)
+    h = grid[1] - grid[0]
+    th = np.zeros_like(grid)
+    for n in range(grid.size - 1):
+        k1 = f(th[n])
+        k2 = f(th[n] + h / 2 * k1)
+        k3 = f(th[n] + h / 2 * k2)
+        k4 = f(th[n] + h * k3)
+        th[n + 1] = th[n] + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return np.interp(t, grid, th)
+
+
+def run(name, ratio, coupling="oneWay", cells=8, end=12.0, inertia="true"):
+    _, _, _, _, _, M = model(ratio)
+    case = make_case(
+        os.path.join(HERE, "case"), os.path.join(HERE, "runs", name),
+        [(PROPERTIES, "magnetic/magnetisation/M", M),
+         (PROPERTIES, "coupling/type", coupling),
+         (PROPERTIES, "particleInertia", inertia),
+         ("controlDict", "endTime", end)]
+        + [("caseParameters", n, cells) for n in ("nx", "ny", "nz")])
+    run_solver(case)
+    h = read_history(
+        os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
+    return h["t"], flow_gradient_angle(h)
+
+
+def main():
+    result = Verdict("magneticFiberShear")
+    curves = {}
+    print(f"{'K/K_c':>6} {'measured':>12} {'theory':>12} {'error':>9}")
+    worst = 0
+    for ratio in (0.0, 0.5, 0.8):
+        re, A, B, K, _, _ = model(ratio)
+        T = 2 * np.pi / np.sqrt(A * B - K**2 / 4)
+        t, angle = run(f"K{ratio:g}", ratio, end=round(1.2 * T, 2))
+        measured = measured_period(t, angle)
+        error = abs(measured / T - 1)
+        worst = max(worst, error)
+        curves[ratio] = (t, angle)
+        print(f"{ratio:6g} {measured:10.5f} s {T:10.5f} s {error:9.2e}")
+    for ratio in (1.5, 3.0):
+        re, A, B, K, _, _ = model(ratio)
+        s = re**2 + 1
+        star = np.arctan((K * s + np.sqrt(K**2 * s**2 - 4 * GAMMA_DOT**2
+                                          * re**2)) / (2 * GAMMA_DOT * re**2))
+        t, angle = run(f"K{ratio:g}", ratio, end=6.0)
+        line = np.mod(angle[-1], np.pi)
+        error = abs(line / star - 1)
+        worst = max(worst, error)
+        curves[ratio] = (t, angle)
+        print(f"{ratio:6g} {np.degrees(line):10.4f} deg {np.degrees(star):8.4f}"
+              f" deg {error:9.2e}   (locked angle)")
+    result.check("one-way max error", worst, 0.01, worst <= 0.01)
+
+    print("\ntwo-way coupled, inertia-free, K/K_c = 3: locked angle against"
+          " l/dx")
+    print(f"{'cells':>6} {'l/dx':>6} {'theta* [deg]':>13} {'error':>9}")
+    re, A, B, K, _, _ = model(3.0)
+    s = re**2 + 1
+    star = np.arctan((K * s + np.sqrt(K**2 * s**2 - 4 * GAMMA_DOT**2
+                                      * re**2)) / (2 * GAMMA_DOT * re**2))
+    for cells in (4, 8, 16):
+        t, angle = run(f"twoWay{cells}", 3.0, "twoWay", cells, 6.0, "false")
+        line = np.mod(angle[-1], np.pi)
+        print(f"{cells:6d} {L_FIBER / (1e-3 / cells):6.2f} "
+              f"{np.degrees(line):13.4f} {abs(line / star - 1):9.2e}")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for ratio, (t, angle) in curves.items():
+        line, = ax.plot(t, np.degrees(theory_angle(t, ratio)), lw=3,
+                        alpha=0.35)
+        ax.plot(t, np.degrees(angle), "--", lw=1, color=line.get_color(),
+                label=f"K/K_c = {ratio:g}")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("angle from the flow direction [deg]")
+    ax.set_title("Magnetised fiber in shear: fiberFoam (dashed), model")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(HERE, "magneticFiberShear.png"), dpi=110)
+    print(f"plot: {os.path.join(HERE, 'magneticFiberShear.png')}")
+    return result.finish()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
