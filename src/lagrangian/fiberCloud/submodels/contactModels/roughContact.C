@@ -158,6 +158,7 @@ Foam::contactModels::roughContact::roughContact
     parameters_(),
     lubrication_(true),
     referenceVelocity_(dict.getOrDefault<scalar>("referenceVelocity", 0)),
+    forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
     procBoxes_(Pstream::nProcs()),
     touching_(0),
     smallestGap_(GREAT)
@@ -194,11 +195,13 @@ Foam::contactModels::roughContact::roughContact
     }
 
     if (parameters_.roughness <= 0 || parameters_.friction < 0
-     || parameters_.outerGap < 0 || referenceVelocity_ < 0)
+     || parameters_.outerGap < 0 || referenceVelocity_ < 0
+     || forceScaleFactor_ <= 0)
     {
         FatalIOErrorInFunction(dict)
-            << "roughness must be positive; friction, outerGap and"
-            << " referenceVelocity not negative" << exit(FatalIOError);
+            << "roughness and forceScaleFactor must be positive; friction,"
+            << " outerGap and referenceVelocity not negative"
+            << exit(FatalIOError);
     }
     if (referenceVelocity_ == 0)
     {
@@ -244,16 +247,17 @@ Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
 void Foam::contactModels::roughContact::update()
 {
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
-    parameters_.forceScale = fiberCore::contactLaws::forceScale
-    (
-        cloud_.fluidViscosity(),
-        cloud_.fluidDensity(),
-        l,
-        D,
-        max(cloud_.meanSlip(), referenceVelocity_),
-        max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
-        cloud_.magnetisation()
-    );
+    parameters_.forceScale = forceScaleFactor_
+       *fiberCore::contactLaws::forceScale
+        (
+            cloud_.fluidViscosity(),
+            cloud_.fluidDensity(),
+            l,
+            D,
+            max(cloud_.meanSlip(), referenceVelocity_),
+            max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
+            cloud_.magnetisation()
+        );
 
     states_.clear();
     ids_.clear();

@@ -16,7 +16,12 @@ Description
 
     F_c = 3/2 pi eta l w* + 1/2 rho D l w*_perp^2 + (mu0/4 pi)(pi^2/16) M^2
     D^2, w* the mean fiber-fluid slip of the previous step, floored at a
-    reference velocity (default: shear rate times l), M the magnetisation.
+    reference velocity (default: shear rate times l), M the magnetisation,
+    times forceScaleFactor (default 1, the paper's). The magnetic term
+    equals the pull of two touching poles; since the normal law gives F_c/2
+    at zero gap, magnetised fibers end to end overlap until the exponential
+    branch holds them (0.15-0.7 D seen with the paper's F_c): a factor of 4
+    keeps them within the roughness.
 
     Neighbours: a cell list (bins at least l + D + outerGap wide) over the
     local fibers and a halo of the other processors' fibers near this
@@ -37,6 +42,7 @@ Description
             outerGap            5e-6;       // lubrication below this gap [m]
             referenceVelocity   1e-3;       // floor of w* [m/s]; default
                                             // shear rate times l
+            forceScaleFactor    1;          // F_c multiplier
         }
     \endverbatim
 
@@ -80,6 +86,8 @@ class roughContact
         bool lubrication_;
 
         scalar referenceVelocity_;
+
+        scalar forceScaleFactor_;
 
         //- Every processor's domain
         List<boundBox> procBoxes_;

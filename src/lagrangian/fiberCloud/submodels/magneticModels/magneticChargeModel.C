@@ -59,13 +59,14 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
 }
 
 
-void Foam::magneticModels::magneticChargeModel::addSources
+std::vector<fiberCore::magneticPole>
+Foam::magneticModels::magneticChargeModel::sourcesOf
 (
-    const FixedList<scalar, 9>& j,
-    const Eigen::Vector3d& cj,
-    std::vector<fiberCore::magneticPole>& sources
+    const FixedList<scalar, 9>& j
 ) const
 {
+    const Eigen::Vector3d cj(j[1], j[2], j[3]);
+    std::vector<fiberCore::magneticPole> sources;
     for
     (
         const fiberCore::magneticPole& pole
@@ -86,6 +87,110 @@ void Foam::magneticModels::magneticChargeModel::addSources
             );
         }
     }
+    for (fiberCore::magneticPole& source : sources)
+    {
+        source.position -= cj;
+    }
+    return sources;
+}
+
+
+Foam::FixedList<Foam::vector, 2>
+Foam::magneticModels::magneticChargeModel::poleForces
+(
+    const fiberParticle& p
+) const
+{
+    const Eigen::Vector3d ci(toEigen(p.position()));
+    const vector& L = cloud_.box().L();
+    const auto poles = fiberCore::magneticCharges::poles
+    (
+        ci, toEigen(p.axis()), p.length(), p.diameter(), M_,
+        toEigen(direction_)
+    );
+
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+    auto addFiber = [&](const label j, const Eigen::Vector3d& cj)
+    {
+        for (const fiberCore::magneticPole& a : poles)
+        {
+            Eigen::Vector3d Fa = Eigen::Vector3d::Zero();
+            for (const fiberCore::magneticPole& b : sources_[j])
+            {
+                Fa += fiberCore::magneticCharges::coulomb
+                (
+                    a, fiberCore::magneticPole{cj + b.position, b.charge}
+                );
+            }
+            F += Fa;
+            T += (a.position - ci).cross(Fa);
+        }
+    };
+    auto minimumImage = [&](const label j)
+    {
+        Eigen::Vector3d d
+        (
+            fibers_[j][1] - ci(0), fibers_[j][2] - ci(1), fibers_[j][3] - ci(2)
+        );
+        d(0) -= L.x()*std::round(d(0)/L.x());
+        d(1) -= L.y()*std::round(d(1)/L.y());
+        return d;
+    };
+
+    if (bins_.valid())
+    {
+        for (const int j : bins_->neighbours(ci))
+        {
+            const Eigen::Vector3d d(minimumImage(j));
+            if (label(fibers_[j][0]) != p.id() && d.norm() <= cutoff_)
+            {
+                addFiber(j, ci + d);
+            }
+        }
+    }
+    else
+    {
+        forAll(fibers_, j)
+        {
+            const Eigen::Vector3d d(minimumImage(j));
+            const bool self = label(fibers_[j][0]) == p.id();
+            for (label nx = -shells_; nx <= shells_; ++nx)
+            {
+                for (label ny = -shells_; ny <= shells_; ++ny)
+                {
+                    const Eigen::Vector3d dn
+                    (
+                        d + Eigen::Vector3d(nx*L.x(), ny*L.y(), 0)
+                    );
+                    if
+                    (
+                        !(self && nx == 0 && ny == 0)
+                     && (cutoff_ == 0 || dn.norm() <= cutoff_)
+                    )
+                    {
+                        addFiber(j, ci + dn);
+                    }
+                }
+            }
+        }
+    }
+
+    // The fiber's own wall images (its real poles excluded)
+    if (wallImages_)
+    {
+        std::vector<fiberCore::magneticPole> own;
+        for (const fiberCore::magneticPole& pole : poles)
+        {
+            fiberCore::magneticCharges::addWallImages
+            (
+                pole, cloud_.box().zMin(), cloud_.box().zMax(), reflections_,
+                own
+            );
+        }
+        fiberCore::magneticCharges::addForceAndTorque(poles, ci, own, F, T);
+    }
+
+    return FixedList<vector, 2>({toFoam(F), toFoam(T)});
 }
 
 
@@ -153,6 +258,12 @@ void Foam::magneticModels::magneticChargeModel::update()
         procFibers, accessOp<List<FixedList<scalar, 9>>>()
     );
 
+    sources_.clear();
+    for (const FixedList<scalar, 9>& j : fibers_)
+    {
+        sources_.push_back(sourcesOf(j));
+    }
+
     const vector& L = cloud_.box().L();
     bins_.clear();
     if (cutoff_ > 0 && cutoff_ < 0.5*min(L.x(), L.y()))
@@ -173,6 +284,12 @@ void Foam::magneticModels::magneticChargeModel::update()
             );
         }
     }
+
+    forces_.clear();
+    for (const fiberParticle& p : cloud_)
+    {
+        forces_.insert(p.id(), poleForces(p));
+    }
 }
 
 
@@ -183,85 +300,19 @@ void Foam::magneticModels::magneticChargeModel::addTo
     fiberCore::fiberMotionSystem& system
 ) const
 {
-    const Eigen::Vector3d ci(toEigen(p.position()));
-    const Eigen::Vector3d zi(toEigen(p.axis()));
-    const vector& L = cloud_.box().L();
-
-    std::vector<fiberCore::magneticPole> sources;
-    auto minimumImage = [&](const FixedList<scalar, 9>& j)
-    {
-        Eigen::Vector3d d(j[1] - ci(0), j[2] - ci(1), j[3] - ci(2));
-        d(0) -= L.x()*std::round(d(0)/L.x());
-        d(1) -= L.y()*std::round(d(1)/L.y());
-        return d;
-    };
-
-    if (bins_.valid())
-    {
-        for (const int j : bins_->neighbours(ci))
-        {
-            const Eigen::Vector3d d(minimumImage(fibers_[j]));
-            if (label(fibers_[j][0]) != p.id() && d.norm() <= cutoff_)
-            {
-                addSources(fibers_[j], ci + d, sources);
-            }
-        }
-    }
-    else
-    {
-        for (const FixedList<scalar, 9>& j : fibers_)
-        {
-            const Eigen::Vector3d d(minimumImage(j));
-            const bool self = label(j[0]) == p.id();
-            for (label nx = -shells_; nx <= shells_; ++nx)
-            {
-                for (label ny = -shells_; ny <= shells_; ++ny)
-                {
-                    const Eigen::Vector3d dn
-                    (
-                        d + Eigen::Vector3d(nx*L.x(), ny*L.y(), 0)
-                    );
-                    if
-                    (
-                        !(self && nx == 0 && ny == 0)
-                     && (cutoff_ == 0 || dn.norm() <= cutoff_)
-                    )
-                    {
-                        addSources(j, ci + dn, sources);
-                    }
-                }
-            }
-        }
-    }
-
-    // The fiber's own wall images
-    const auto poles = fiberCore::magneticCharges::poles
-    (
-        ci, zi, p.length(), p.diameter(), M_, toEigen(direction_)
-    );
-    if (wallImages_)
-    {
-        for (const fiberCore::magneticPole& pole : poles)
-        {
-            fiberCore::magneticCharges::addWallImages
-            (
-                pole, cloud_.box().zMin(), cloud_.box().zMax(), reflections_,
-                sources
-            );
-        }
-    }
-
-    Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
-    fiberCore::magneticCharges::addForceAndTorque(poles, ci, sources, F, T);
+    const FixedList<vector, 2>& FT = forces_[p.id()];
+    system.addForce(toEigen(FT[0]));
+    system.addTorque(toEigen(FT[1]));
     if (fieldTorque_)
     {
-        T += fiberCore::magneticCharges::fieldTorque
+        system.addTorque
         (
-            axis, p.length(), p.diameter(), M_, H0_, toEigen(direction_)
+            fiberCore::magneticCharges::fieldTorque
+            (
+                axis, p.length(), p.diameter(), M_, H0_, toEigen(direction_)
+            )
         );
     }
-    system.addForce(F);
-    system.addTorque(T);
 }
 
 

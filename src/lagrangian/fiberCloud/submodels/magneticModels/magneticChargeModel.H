@@ -49,6 +49,7 @@ SourceFiles
 #include "magneticCharges.H"
 #include "periodicBins.H"
 #include "vector.H"
+#include "HashTable.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -79,8 +80,14 @@ class magneticChargeModel
         //- Every fiber: id, centre, axis, length, diameter
         List<FixedList<scalar, 9>> fibers_;
 
+        //- Every fiber's poles and their wall images, relative to its centre
+        std::vector<std::vector<fiberCore::magneticPole>> sources_;
+
         //- Cell list over all fibers, for a cut-off below half the box
         autoPtr<fiberCore::periodicBins> bins_;
+
+        //- The pole forces and torques on the local fibers, by id
+        HashTable<FixedList<vector, 2>, label, Hash<label>> forces_;
 
 
     // Private Member Functions
@@ -88,13 +95,14 @@ class magneticChargeModel
         //- Read the magnetisation law and evaluate it at H0
         scalar readMagnetisation(const dictionary& dict) const;
 
-        //- Add fiber j's poles at centre cj, and their wall images
-        void addSources
+        //- Fiber j's poles and their wall images, relative to its centre
+        std::vector<fiberCore::magneticPole> sourcesOf
         (
-            const FixedList<scalar, 9>& j,
-            const Eigen::Vector3d& cj,
-            std::vector<fiberCore::magneticPole>& sources
+            const FixedList<scalar, 9>& j
         ) const;
+
+        //- Force and torque on a local fiber from all sources
+        FixedList<vector, 2> poleForces(const fiberParticle& p) const;
 
 
 public:
