@@ -5,7 +5,9 @@ overlaps.
 Runs tutorials/fiberFoam/magneticChains in a copy and requires: the mean
 |z.e_H| rises from about 1/2 to above 0.95; at least five end-to-end chains
 form; no contact gap (fiber-fiber or wall) goes deeper than the roughness;
-the fiber count stays 40.
+the fiber count stays 40. Then the first 0.5 s on two processors: every
+fiber's trajectory equal to the serial one's to 1e-10 (magnetic forces
+from all fibers, contacts through the halo).
 """
 
 import os
@@ -16,7 +18,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.cases import make_case, run_parallel, run_solver  # noqa: E402
+from fiberfoam.jeffery import read_history  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TUTORIAL = os.path.join(os.environ["FIBERFOAM_DIR"],
@@ -43,8 +46,27 @@ def main():
           f"{last[2]} (largest {last[3]}, {last[4]} of fibers), smallest "
           f"gap/D {gaps.min():.4f} (roughness 0.05), fibers {counts}: "
           f"{'PASS' if ok else 'FAIL'}")
-    print(f"{int(ok)} passed, {int(not ok)} failed")
-    return 0 if ok else 1
+
+    # Serial against parallel over the first 0.5 s
+    histories = []
+    for name, parallel in (("chainsSerial", False), ("chainsParallel", True)):
+        short = make_case(TUTORIAL, os.path.join(HERE, "runs", name),
+                          [("controlDict", "endTime", 0.5)])
+        (run_parallel(short, 2) if parallel else run_solver(short))
+        histories.append(read_history(os.path.join(
+            short, "postProcessing/fiberCloud/0/fiberHistory.dat")))
+    serial, parallel = histories
+    difference = max(
+        np.abs(serial[c] - parallel[c]).max() / np.abs(serial[c]).max()
+        for c in ("x", "y", "z", "axis_x", "axis_y", "axis_z"))
+    ok_parallel = difference < 1e-10 and serial["t"].size == \
+        parallel["t"].size
+    print(f"magneticChains on two processors, 0.5 s: max relative "
+          f"difference {difference:.2e} (tolerance 1e-10): "
+          f"{'PASS' if ok_parallel else 'FAIL'}")
+    passed = int(ok) + int(ok_parallel)
+    print(f"{passed} passed, {2 - passed} failed")
+    return 0 if passed == 2 else 1
 
 
 if __name__ == "__main__":

@@ -399,3 +399,58 @@ TEST(magneticCharges, fiberInShearRotatesOrLocksAsTheAnalyticModel)
         EXPECT_NEAR(line/std::atan(tanStar), 1, 1e-3) << "K/Kc " << KoverKc;
     }
 }
+
+TEST(magneticCharges, cutoffSumConvergesToTheDirectSum)
+{
+    // The same image set (minimum image plus 4 shells), summed over the
+    // copies whose centres lie within a radius: the error falls as the
+    // radius grows and vanishes once it holds them all
+    const Vector3d L(5e-4, 5e-4, 1e-3);
+    const std::vector<rod> rods = randomRods(10, L, 12, true);
+    const int shells = 4;
+    auto force = [&](const double radius)
+    {
+        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
+        std::vector<magneticPole> sources;
+        for (int j = 0; j < 10; ++j)
+        {
+            Vector3d d = rods[j].c - rods[0].c;
+            for (int c = 0; c < 2; ++c)
+            {
+                d(c) -= L(c)*std::round(d(c)/L(c));
+            }
+            for (int nx = -shells; nx <= shells; ++nx)
+            {
+                for (int ny = -shells; ny <= shells; ++ny)
+                {
+                    const Vector3d dn = d + Vector3d(nx*L(0), ny*L(1), 0);
+                    if ((j == 0 && nx == 0 && ny == 0) || dn.norm() > radius)
+                    {
+                        continue;
+                    }
+                    for (const magneticPole& p : magneticCharges::poles
+                         (rods[0].c + dn, ez, 1e-4, 1e-5, 1e5, ez))
+                    {
+                        sources.push_back(p);
+                    }
+                }
+            }
+        }
+        magneticCharges::addForceAndTorque
+        (
+            magneticCharges::poles(rods[0].c, ez, 1e-4, 1e-5, 1e5, ez),
+            rods[0].c, sources, F, T
+        );
+        return F;
+    };
+    const Vector3d direct = force(1e9);
+    double last = 1e300;
+    for (const double radius : {2.5e-4, 5e-4, 1e-3, 2e-3})
+    {
+        const double error = (force(radius) - direct).norm()/direct.norm();
+        EXPECT_LT(error, last) << "radius " << radius;
+        last = error;
+    }
+    EXPECT_LT(last, 1e-3);
+    EXPECT_EQ((force(1e-2) - direct).norm(), 0);
+}
