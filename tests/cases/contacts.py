@@ -10,12 +10,15 @@
      On two processors the same collision (across the processor boundary
      and the cyclic faces, through the contact halo) gives the serial
      trajectories to 1e-10.
-  2. A dense random pack (volume fraction 10%, 1590 fibers) under strong
-     gravity, whose contacts need sub-steps: a fluid step that would need
-     more sub-steps than allowed stops with the limit named and the step
-     that would do. (Left to settle, this pack overlaps by 0.38 D at the
-     bottom: the paper's F_c has no weight term, so a pile's load exceeds
-     it; the magnetic chain scenes will check dense packs.)
+  2. A dense random pack (volume fraction 10%, 344 fibers) under magnetic
+     attraction (field along z, cut-off sums) with contacts (F_c times 4):
+     no overlap deeper than the roughness over the run, no NaN, the fiber
+     count conserved.
+  3. A dense pack under strong gravity, whose contacts need sub-steps: a
+     fluid step that would need more sub-steps than allowed stops with the
+     limit named and the step that would do. (Left to settle, that pack
+     overlaps by 0.38 D at the bottom: the paper's F_c has no weight term,
+     so a pile's load exceeds it.)
 """
 
 import os
@@ -115,6 +118,46 @@ def pack(name, extra=()):
                      os.path.join(HERE, "runs", name), entries)
 
 
+def magnetic_pack():
+    magnetic = ("{ type magneticCharges; H0 500; direction (0 0 1); "
+                "magnetisation { type saturating; susceptibility 1000; "
+                "saturation 1.7e6; } fieldTorque true; periodicShells 0; "
+                "wallImages false; reflections 0; cutoff 6e-5; }")
+    contact = ("{ type roughContact; roughness 2.5e-7; friction 0.3; "
+               "lubrication reynolds; outerGap 1e-6; referenceVelocity 1e-5;"
+               " forceScaleFactor 4; }")
+    case = make_case(
+        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", "magPack"),
+        [("caseParameters", n, 1.5e-4) for n in ("Lx", "Ly", "Lz")]
+        + [("caseParameters", n, 3) for n in ("nx", "ny", "nz")]
+        + [("caseParameters", "Uwall", 0),
+           (PROPERTIES, "fibers/length", 5e-5),
+           (PROPERTIES, "fibers/diameter", 5e-6),
+           (PROPERTIES, "initialFibers",
+            "{ type random; volumeFraction 0.1; seed 3; }"),
+           (PROPERTIES, "contact", contact),
+           (PROPERTIES, "magnetic", magnetic),
+           (PROPERTIES, "bodyForce/type", "none"),
+           (PROPERTIES, "particleInertia", "false"),
+           (PROPERTIES, "history/interval", 10),
+           ("controlDict", "endTime", 0.5),
+           ("controlDict", "writeInterval", 0.25)])
+    run_solver(case)
+    gaps, counts = smallest_gaps(os.path.join(case, "log.fiberFoam"))
+    h = history(case)
+    finite = all(np.all(np.isfinite(v)) for v in h.values())
+    n = int(np.sum(h["t"] == h["t"][0]))
+    aligned = np.abs(h["axis_z"][-n:]).mean()
+    ok = (gaps.min() > -ROUGHNESS_OVER_D and finite and counts
+          and min(counts) == max(counts))
+    print(f"magnetic dense pack: {counts[0]} fibers throughout "
+          f"{len(set(counts)) == 1}, smallest gap/D {gaps.min():.4f} "
+          f"(roughness {ROUGHNESS_OVER_D}), finite {finite}, mean |z.e_H| "
+          f"{np.abs(h['axis_z'][:n]).mean():.2f} -> {aligned:.2f}: "
+          f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def too_stiff():
     case = pack("tooStiff", [(PROPERTIES, "maxSubCycles", 2)])
     result = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
@@ -128,7 +171,7 @@ def too_stiff():
 
 
 def main():
-    results = [collision(), too_stiff()]
+    results = [collision(), magnetic_pack(), too_stiff()]
     print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
     return 0 if all(results) else 1
 

@@ -98,7 +98,8 @@ Foam::magneticModels::magneticChargeModel::sourcesOf
 Foam::FixedList<Foam::vector, 2>
 Foam::magneticModels::magneticChargeModel::poleForces
 (
-    const fiberParticle& p
+    const fiberParticle& p,
+    const bool useCutoff
 ) const
 {
     const Eigen::Vector3d ci(toEigen(p.position()));
@@ -137,7 +138,8 @@ Foam::magneticModels::magneticChargeModel::poleForces
         return d;
     };
 
-    if (bins_.valid())
+    const scalar cutoff = useCutoff ? cutoff_ : 0;
+    if (useCutoff && bins_.valid())
     {
         for (const int j : bins_->neighbours(ci))
         {
@@ -165,7 +167,7 @@ Foam::magneticModels::magneticChargeModel::poleForces
                     if
                     (
                         !(self && nx == 0 && ny == 0)
-                     && (cutoff_ == 0 || dn.norm() <= cutoff_)
+                     && (cutoff == 0 || dn.norm() <= cutoff)
                     )
                     {
                         addFiber(j, ci + dn);
@@ -210,7 +212,8 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
     shells_(dict.get<label>("periodicShells")),
     wallImages_(dict.get<bool>("wallImages")),
     reflections_(dict.getOrDefault<label>("reflections", 1)),
-    cutoff_(dict.getOrDefault<scalar>("cutoff", 0))
+    cutoff_(dict.getOrDefault<scalar>("cutoff", 0)),
+    checkCutoff_(dict.getOrDefault<bool>("checkCutoff", false))
 {
     if (mag(direction_) == 0 || H0_ < 0 || shells_ < 0 || reflections_ < 0
      || cutoff_ < 0)
@@ -286,9 +289,23 @@ void Foam::magneticModels::magneticChargeModel::update()
     }
 
     forces_.clear();
+    scalar error = 0, scale = 0;
     for (const fiberParticle& p : cloud_)
     {
-        forces_.insert(p.id(), poleForces(p));
+        forces_.insert(p.id(), poleForces(p, true));
+        if (checkCutoff_ && cutoff_ > 0)
+        {
+            const vector direct(poleForces(p, false)[0]);
+            error = max(error, mag(forces_[p.id()][0] - direct));
+            scale = max(scale, mag(direct));
+        }
+    }
+    if (checkCutoff_ && cutoff_ > 0)
+    {
+        Info<< "magnetic: cut-off " << cutoff_ << " m, force error "
+            << returnReduce(error, maxOp<scalar>())
+              /max(returnReduce(scale, maxOp<scalar>()), VSMALL)
+            << " of the largest direct force" << endl;
     }
 }
 

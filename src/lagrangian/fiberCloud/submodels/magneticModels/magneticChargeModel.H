@@ -34,6 +34,8 @@ Description
             wallImages      true;           // needs the field along z
             reflections     1;              // images up to 2k+1 reflections
             cutoff          0;              // radius [m]; 0: all
+            checkCutoff     false;          // also sum directly, log the
+                                            // cut-off's force error
         }
     \endverbatim
 
@@ -76,6 +78,7 @@ class magneticChargeModel
         bool wallImages_;
         label reflections_;
         scalar cutoff_;
+        bool checkCutoff_;
 
         //- Every fiber: id, centre, axis, length, diameter
         List<FixedList<scalar, 9>> fibers_;
@@ -101,8 +104,13 @@ class magneticChargeModel
             const FixedList<scalar, 9>& j
         ) const;
 
-        //- Force and torque on a local fiber from all sources
-        FixedList<vector, 2> poleForces(const fiberParticle& p) const;
+        //- Force and torque on a local fiber from all sources (within the
+        //  cut-off, if asked)
+        FixedList<vector, 2> poleForces
+        (
+            const fiberParticle& p,
+            const bool useCutoff
+        ) const;
 
 
 public:
