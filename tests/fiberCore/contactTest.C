@@ -161,7 +161,11 @@ namespace
 // Two fibers in still fluid (spheroid drag, inertia), pushed together by
 // opposite forces that alone would give each the speed w; returns the
 // smallest gap over the run
-double collide(const vector3& zj, const double w)
+double collide
+(
+    const vector3& zj, const double w, const double dtFactor = 0,
+    const int steps = 4000
+)
 {
     const fiberShape shape(1e-4, 1e-5, 7800);
     const spheroidDrag drag(shape, eta);
@@ -177,10 +181,15 @@ double collide(const vector3& zj, const double w)
     // Force scale from the approach speed (the paper's viscous and
     // inertial terms with w* = w)
     const double Fc = contactLaws::forceScale(eta, 960, 1e-4, 1e-5, w, w, 0);
-    const double dt = 0.05*roughness/w;
+    // The drag-limited contact step zeta/k (as roughContact's maxDeltaT)
+    const spheroidResistance& res = shape.resistance();
+    const double zeta = M_PI*eta*shape.a()
+       *std::min(6*std::min(res.XA(), res.YA()), 8*res.YC());
+    const double dtContact = zeta/(Fc/(2*roughness));
+    const double dt = dtFactor > 0 ? dtFactor*dtContact : 0.05*roughness/w;
     double minGap = 1;
     vector3 lastNormal[2] = {vector3(0, 0, 1), vector3(0, 0, -1)};
-    for (int step = 0; step < 4000; ++step)
+    for (int step = 0; step < steps; ++step)
     {
         bodyState next[2] = {f[0], f[1]};
         for (int k = 0; k < 2; ++k)
@@ -223,4 +232,33 @@ TEST(fiberContact, headOnAndCrossingCollisionsStayWithinTheRoughness)
             EXPECT_LT(gap, roughness);
         }
     }
+}
+
+TEST(fiberContact, measuredStableStepAgainstTheContactStiffness)
+{
+    // Two pressed fibers settle (gap within the roughness) for steps up to
+    // the bound roughContact uses, zeta/k; the explicit normal force with
+    // implicit drag oscillates without bound above about twice it
+    const double w = 1e-3;
+    double largestStable = 0;
+    for (const double factor : {0.5, 1.0, 1.5, 1.9, 2.1, 3.0, 4.0})
+    {
+        const double gap = collide(vector3(1, 0, 0), w, factor, 3000);
+        const bool stable = std::isfinite(gap) && gap > -roughness;
+        std::cout << "dt = " << factor << " zeta/k: smallest gap "
+                  << gap/roughness << " roughness, "
+                  << (stable ? "stable" : "unstable") << std::endl;
+        if (stable && factor > largestStable)
+        {
+            largestStable = factor;
+        }
+        if (factor <= 1)
+        {
+            EXPECT_TRUE(stable) << "dt = " << factor << " zeta/k";
+        }
+    }
+    std::cout << "largest stable step measured: " << largestStable
+              << " zeta/k" << std::endl;
+    EXPECT_GE(largestStable, 1.0);
+    EXPECT_LT(largestStable, 4.0);
 }
