@@ -8,36 +8,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "bodyForceModel.H"
-#include "selectSubmodel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(bodyForceModel, 0);
-    defineRunTimeSelectionTable(bodyForceModel, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::bodyForceModel::bodyForceModel
-(
-    const dictionary&,
-    const fiberCloud& cloud
-)
-:
-    cloud_(cloud)
-{}
-
-
-Foam::autoPtr<Foam::bodyForceModel> Foam::bodyForceModel::New
-(
-    const dictionary& dict,
-    const fiberCloud& cloud
-)
-{
-    return selectSubmodel<bodyForceModel>(dict, cloud);
+    defineFiberSubmodel(bodyForceModel)
 }
 
 

@@ -30,6 +30,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 #include "fiberMotionSystem.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -44,14 +45,9 @@ class fiberCloud;
 \*---------------------------------------------------------------------------*/
 
 class bodyForceModel
+:
+    public fiberSubmodel
 {
-protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
-
 public:
 
     //- Runtime type information

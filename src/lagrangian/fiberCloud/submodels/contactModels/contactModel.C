@@ -8,36 +8,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactModel.H"
-#include "selectSubmodel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(contactModel, 0);
-    defineRunTimeSelectionTable(contactModel, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::contactModel::contactModel
-(
-    const dictionary&,
-    const fiberCloud& cloud
-)
-:
-    cloud_(cloud)
-{}
-
-
-Foam::autoPtr<Foam::contactModel> Foam::contactModel::New
-(
-    const dictionary& dict,
-    const fiberCloud& cloud
-)
-{
-    return selectSubmodel<contactModel>(dict, cloud);
+    defineFiberSubmodel(contactModel)
 }
 
 

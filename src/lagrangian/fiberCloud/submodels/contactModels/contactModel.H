@@ -32,6 +32,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 #include "fiberMotionSystem.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -47,14 +48,9 @@ class fiberParticle;
 \*---------------------------------------------------------------------------*/
 
 class contactModel
+:
+    public fiberSubmodel
 {
-protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
-
 public:
 
     //- Runtime type information

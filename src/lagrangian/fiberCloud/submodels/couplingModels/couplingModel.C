@@ -8,36 +8,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "couplingModel.H"
-#include "selectSubmodel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(couplingModel, 0);
-    defineRunTimeSelectionTable(couplingModel, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::couplingModel::couplingModel
-(
-    const dictionary&,
-    const fiberCloud& cloud
-)
-:
-    cloud_(cloud)
-{}
-
-
-Foam::autoPtr<Foam::couplingModel> Foam::couplingModel::New
-(
-    const dictionary& dict,
-    const fiberCloud& cloud
-)
-{
-    return selectSubmodel<couplingModel>(dict, cloud);
+    defineFiberSubmodel(couplingModel)
 }
 
 

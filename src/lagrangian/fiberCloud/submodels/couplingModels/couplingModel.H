@@ -31,6 +31,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,14 +45,9 @@ class fiberCloud;
 \*---------------------------------------------------------------------------*/
 
 class couplingModel
+:
+    public fiberSubmodel
 {
-protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
-
 public:
 
     //- Runtime type information

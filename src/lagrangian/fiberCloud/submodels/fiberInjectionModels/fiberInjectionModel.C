@@ -8,36 +8,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fiberInjectionModel.H"
-#include "selectSubmodel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(fiberInjectionModel, 0);
-    defineRunTimeSelectionTable(fiberInjectionModel, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::fiberInjectionModel::fiberInjectionModel
-(
-    const dictionary&,
-    const fiberCloud& cloud
-)
-:
-    cloud_(cloud)
-{}
-
-
-Foam::autoPtr<Foam::fiberInjectionModel> Foam::fiberInjectionModel::New
-(
-    const dictionary& dict,
-    const fiberCloud& cloud
-)
-{
-    return selectSubmodel<fiberInjectionModel>(dict, cloud);
+    defineFiberSubmodel(fiberInjectionModel)
 }
 
 

@@ -32,6 +32,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 #include "Pair.H"
 #include "vector.H"
 
@@ -50,14 +51,9 @@ typedef Pair<vector> fiberPlacement;
 \*---------------------------------------------------------------------------*/
 
 class fiberInjectionModel
+:
+    public fiberSubmodel
 {
-protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
-
 public:
 
     //- Runtime type information

@@ -8,36 +8,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "hydrodynamicModel.H"
-#include "selectSubmodel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(hydrodynamicModel, 0);
-    defineRunTimeSelectionTable(hydrodynamicModel, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::hydrodynamicModel::hydrodynamicModel
-(
-    const dictionary&,
-    const fiberCloud& cloud
-)
-:
-    cloud_(cloud)
-{}
-
-
-Foam::autoPtr<Foam::hydrodynamicModel> Foam::hydrodynamicModel::New
-(
-    const dictionary& dict,
-    const fiberCloud& cloud
-)
-{
-    return selectSubmodel<hydrodynamicModel>(dict, cloud);
+    defineFiberSubmodel(hydrodynamicModel)
 }
 
 

@@ -32,6 +32,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 #include "spheroidDrag.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -46,14 +47,9 @@ class fiberCloud;
 \*---------------------------------------------------------------------------*/
 
 class hydrodynamicModel
+:
+    public fiberSubmodel
 {
-protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
-
 public:
 
     //- Runtime type information

@@ -31,6 +31,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 #include "fiberMotionSystem.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -46,14 +47,9 @@ class fiberParticle;
 \*---------------------------------------------------------------------------*/
 
 class magneticModel
+:
+    public fiberSubmodel
 {
-protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
-
 public:
 
     //- Runtime type information

@@ -9,14 +9,12 @@ License
 
 #include "samplingModel.H"
 #include "eigenConversion.H"
-#include "selectSubmodel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(samplingModel, 0);
-    defineRunTimeSelectionTable(samplingModel, dictionary);
+    defineFiberSubmodel(samplingModel)
 }
 
 
@@ -35,28 +33,6 @@ fiberCore::localFlow Foam::samplingModel::flow(const vector& u, const tensor& G)
     const Eigen::Matrix3d M(toEigen(G));
     flow.E = 0.5*(M + M.transpose());
     return flow;
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::samplingModel::samplingModel
-(
-    const dictionary&,
-    const fiberCloud& cloud
-)
-:
-    cloud_(cloud)
-{}
-
-
-Foam::autoPtr<Foam::samplingModel> Foam::samplingModel::New
-(
-    const dictionary& dict,
-    const fiberCloud& cloud
-)
-{
-    return selectSubmodel<samplingModel>(dict, cloud);
 }
 
 

@@ -31,6 +31,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "runTimeSelectionTables.H"
+#include "fiberSubmodel.H"
 #include "spheroidDrag.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -46,13 +47,10 @@ class fiberParticle;
 \*---------------------------------------------------------------------------*/
 
 class samplingModel
+:
+    public fiberSubmodel
 {
 protected:
-
-    // Protected Data
-
-        const fiberCloud& cloud_;
-
 
     // Protected Member Functions
 
