@@ -70,7 +70,10 @@ fiberCore::contactRecord addContact
 {
     using fiberCore::contactLaws;
 
-    fiberCore::contactRecord record{false, d, n, vector3::Zero(), 0, 0};
+    fiberCore::contactRecord record
+    {
+        false, d, n, vector3::Zero(), 0, 0, r, vOther
+    };
     if (d > std::max(p.roughness, p.outerGap))
     {
         return record;
@@ -93,7 +96,7 @@ fiberCore::contactRecord addContact
         record.frictionResistance = contactLaws::frictionResistance
         (
             p.frictionLaw, p.friction, magFn, slip0.norm(), p.slipScale
-        );
+        )*p.frictionScale;
         K += record.frictionResistance*P;
     }
     if (d < p.outerGap)
@@ -114,6 +117,19 @@ fiberCore::contactRecord addContact
 
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+fiberCore::vector3 fiberCore::frictionForce
+(
+    const contactRecord& record,
+    const vector3& v,
+    const vector3& omega
+)
+{
+    const vector3& n = record.normal;
+    const vector3 slip = v + omega.cross(record.lever) - record.otherVelocity;
+    return -record.frictionResistance*(slip - n.dot(slip)*n);
+}
+
 
 fiberCore::contactRecord fiberCore::addFiberContact
 (
@@ -160,7 +176,8 @@ void fiberCore::addWallContacts
     const bodyState& i,
     const double zMin,
     const double zMax,
-    const contactParameters& parameters
+    const contactParameters& parameters,
+    std::vector<contactRecord>& records
 )
 {
     const double a = 0.5*i.diameter;
@@ -188,11 +205,14 @@ void fiberCore::addWallContacts
                     facing
                 )
               : 0;
-            addContact
+            records.push_back
             (
-                system, i, d, vector3(0, 0, side),
-                s*i.axis + vector3(0, 0, 0.5*(wall - end(2))),
-                vector3::Zero(), lubrication, parameters
+                addContact
+                (
+                    system, i, d, vector3(0, 0, side),
+                    s*i.axis + vector3(0, 0, 0.5*(wall - end(2))),
+                    vector3::Zero(), lubrication, parameters
+                )
             );
         }
     }

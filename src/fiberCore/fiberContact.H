@@ -35,6 +35,8 @@ SourceFiles
 #include "contactLaws.H"
 #include "fiberMotionSystem.H"
 
+#include <vector>
+
 namespace fiberCore
 {
 
@@ -60,6 +62,10 @@ struct contactParameters
     contactLaws::lubrication lubricationLaw;
     double viscosity;
     double outerGap;
+
+    //- Multiplies the friction resistance (the cloud lowers it where the
+    //  Coulomb limit would be exceeded)
+    double frictionScale = 1;
 };
 
 
@@ -72,7 +78,21 @@ struct contactRecord
     vector3 normalForce;
     double frictionResistance;
     double lubricationResistance;
+
+    //- Lever arm from i's centre and the other body's contact-point
+    //  velocity, for the friction force at solved velocities
+    vector3 lever;
+    vector3 otherVelocity;
 };
+
+
+//- Friction force of a contact for fiber i's velocities v, omega
+vector3 frictionForce
+(
+    const contactRecord& record,
+    const vector3& v,
+    const vector3& omega
+);
 
 
 //- Add fiber i's contact with fiber j (j's centre already the nearest
@@ -88,14 +108,15 @@ contactRecord addFiberContact
 
 
 //- Add fiber i's contacts with the wall planes z = zMin and z = zMax at
-//  both of its ends
+//  both of its ends; appends their records
 void addWallContacts
 (
     fiberMotionSystem& system,
     const bodyState& i,
     double zMin,
     double zMax,
-    const contactParameters& parameters
+    const contactParameters& parameters,
+    std::vector<contactRecord>& records
 );
 
 

@@ -14,6 +14,8 @@
      attraction (field along z, cut-off sums) with contacts (F_c times 4):
      no overlap deeper than the roughness over the run, no NaN, the fiber
      count conserved.
+     In both, no friction force exceeds its Coulomb limit mu |F_n| (the
+     cloud re-solves with lowered friction where it would).
   3. A dense pack under strong gravity, whose contacts need sub-steps: a
      fluid step that would need more sub-steps than allowed stops with the
      limit named and the step that would do. (Left to settle, that pack
@@ -43,11 +45,16 @@ CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
 
 
 def smallest_gaps(log):
+    """Smallest gaps over D per step, fiber counts, and the largest
+    friction over its Coulomb limit in the run."""
     with open(log) as f:
         text = f.read()
     gaps = [float(g) for g in re.findall(r"smallest gap/D ([-0-9.eE+]+)",
                                          text)]
     counts = [int(n) for n in re.findall(r"fiberCloud: (\d+) fibers", text)]
+    friction = [float(r) for r in re.findall(
+        r"largest friction/\(mu \|F_n\|\) ([-0-9.eE+]+)", text)]
+    smallest_gaps.friction = max(friction) if friction else 0
     return np.array(gaps), counts
 
 
@@ -81,11 +88,13 @@ def collision():
     dx = (x[:, 1] - x[:, 0] + 5e-4) % 1e-3 - 5e-4
     passed = dx[0] < 0 < dx[-1]
     dz0, dz1 = z[0, 1] - z[0, 0], z[-1, 1] - z[-1, 0]
+    friction = smallest_gaps.friction
     ok = (gaps.min() > -ROUGHNESS_OVER_D and passed and dz1 > dz0
-          and gaps.min() < ROUGHNESS_OVER_D)
+          and gaps.min() < ROUGHNESS_OVER_D and friction <= 1 + 1e-6)
     print(f"collision in shear: smallest gap/D {gaps.min():.4f} (roughness"
           f" {ROUGHNESS_OVER_D}), upper fiber passed {passed}, height "
-          f"difference {1e6 * dz0:.2f} -> {1e6 * dz1:.2f} um: "
+          f"difference {1e6 * dz0:.2f} -> {1e6 * dz1:.2f} um, friction up "
+          f"to {friction:.4f} of mu |F_n|: "
           f"{'PASS' if ok else 'FAIL'}")
 
     parallel = history(run_parallel(collision_case("collideParallel"), 2))
@@ -148,12 +157,14 @@ def magnetic_pack():
     finite = all(np.all(np.isfinite(v)) for v in h.values())
     n = int(np.sum(h["t"] == h["t"][0]))
     aligned = np.abs(h["axis_z"][-n:]).mean()
+    friction = smallest_gaps.friction
     ok = (gaps.min() > -ROUGHNESS_OVER_D and finite and counts
-          and min(counts) == max(counts))
+          and min(counts) == max(counts) and friction <= 1 + 1e-6)
     print(f"magnetic dense pack: {counts[0]} fibers throughout "
           f"{len(set(counts)) == 1}, smallest gap/D {gaps.min():.4f} "
           f"(roughness {ROUGHNESS_OVER_D}), finite {finite}, mean |z.e_H| "
-          f"{np.abs(h['axis_z'][:n]).mean():.2f} -> {aligned:.2f}: "
+          f"{np.abs(h['axis_z'][:n]).mean():.2f} -> {aligned:.2f}, friction "
+          f"up to {friction:.4f} of mu |F_n|: "
           f"{'PASS' if ok else 'FAIL'}")
     return ok
 

@@ -145,11 +145,16 @@ TEST(fiberContact, frictionOpposesSlidingWithinTheCoulombLimit)
             addFiberContact(system, i, j, vector3(0, 0, -1), p);
         vector3 v, omega;
         system.solve(v, omega);
-        const vector3 r_c(0, 0, -0.5e-5);
         const tensor3 P = tensor3::Identity() - r.normal*r.normal.transpose();
-        const vector3 slip = P*(v + omega.cross(r_c));
-        const vector3 Ff = -r.frictionResistance*slip;
-        EXPECT_LT(Ff.dot(slip), 0) << "speed " << speed;
+        const vector3 slip = P*(v + omega.cross(r.lever));
+        const vector3 Ff = frictionForce(r, v, omega);
+        EXPECT_LT
+        (
+            (Ff + r.frictionResistance*slip).norm(),
+            1e-12*r.frictionResistance*i.v.norm()
+        );
+        // Against the imposed sliding (the fiber ends up rolling)
+        EXPECT_LT(Ff.dot(i.v), 0) << "speed " << speed;
         EXPECT_LE(Ff.norm(), p.friction*r.normalForce.norm()*(1 + 1e-12))
             << "speed " << speed;
     }

@@ -273,16 +273,37 @@ void Foam::fiberCloud::evolveFiber
     fiberCore::vector3 v, omega;
     auto solveWithLawsAt = [&](const fiberCore::vector3& zLaw)
     {
-        fiberCore::fiberMotionSystem system;
-        if (particleInertia_)
+        // Friction times scale; returns the largest friction over its
+        // Coulomb limit mu |F_n| at the solved velocities
+        auto solveWithFriction = [&](const scalar scale)
         {
-            system.addInertia(shape, z0, v0, omega0, dt);
+            fiberCore::fiberMotionSystem system;
+            if (particleInertia_)
+            {
+                system.addInertia(shape, z0, v0, omega0, dt);
+            }
+            hydrodynamics_->addTo(shape, zLaw, flow, system);
+            contact_->addTo(p, system, scale);
+            magnetic_->addTo(p, zLaw, system);
+            system.addForce(Fbody);
+            system.solve(v, omega);
+            return contact_->frictionRatio(v, omega);
+        };
+
+        // Where friction would exceed its limit, the largest scale that
+        // keeps it within, by bisection (no friction is always within)
+        scalar ratio = solveWithFriction(1);
+        if (ratio > 1 + 1e-9)
+        {
+            scalar within = 0, beyond = 1;
+            for (label k = 0; k < 20; ++k)
+            {
+                const scalar scale = 0.5*(within + beyond);
+                (solveWithFriction(scale) > 1 ? beyond : within) = scale;
+            }
+            ratio = solveWithFriction(within);
         }
-        hydrodynamics_->addTo(shape, zLaw, flow, system);
-        contact_->addTo(p, system);
-        magnetic_->addTo(p, zLaw, system);
-        system.addForce(Fbody);
-        system.solve(v, omega);
+        frictionRatio_ = max(frictionRatio_, ratio);
     };
 
     fiberCore::vector3 zLaw(z0);
@@ -366,6 +387,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     shearRate_(0),
     meanSlip_(0),
     meanPerpendicularSlip_(0),
+    frictionRatio_(0),
     forceOnFibers_(Zero),
     torqueOnFibers_(Zero)
 {
@@ -442,6 +464,7 @@ void Foam::fiberCloud::evolve()
     const clockValue start(clockValue::now());
 
     coupling_->clear();
+    frictionRatio_ = 0;
     forceOnFibers_ = Zero;
     torqueOnFibers_ = Zero;
 
@@ -498,6 +521,11 @@ void Foam::fiberCloud::evolve()
             << " s for the contacts" << endl;
     }
     contact_->report();
+    if (contact_->walls())
+    {
+        Info<< "contact: largest friction/(mu |F_n|) "
+            << returnReduce(frictionRatio_, maxOp<scalar>()) << endl;
+    }
 
     if (history_.valid())
     {

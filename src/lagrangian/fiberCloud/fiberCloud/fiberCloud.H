@@ -120,6 +120,10 @@ private:
         scalar meanSlip_;
         scalar meanPerpendicularSlip_;
 
+        //- Largest friction over its Coulomb limit after the solves, this
+        //  step
+        scalar frictionRatio_;
+
         //- History of chosen fibers (optional)
         autoPtr<fiberHistory> history_;
 

@@ -94,11 +94,21 @@ public:
         //- Collect the neighbours' old states for this (sub)step
         virtual void update() = 0;
 
-        //- Add a fiber's contacts to its motion system
+        //- Add a fiber's contacts to its motion system, their friction
+        //  resistances times frictionScale
         virtual void addTo
         (
             const fiberParticle& p,
-            fiberCore::fiberMotionSystem& system
+            fiberCore::fiberMotionSystem& system,
+            const scalar frictionScale = 1
+        ) const = 0;
+
+        //- Largest friction force over mu |F_n| among the contacts of the
+        //  last addTo, at the fiber's solved velocities (0 without)
+        virtual scalar frictionRatio
+        (
+            const fiberCore::vector3& v,
+            const fiberCore::vector3& omega
         ) const = 0;
 
         //- Write the step's contact statistics

@@ -66,9 +66,19 @@ public:
         virtual void addTo
         (
             const fiberParticle&,
-            fiberCore::fiberMotionSystem&
+            fiberCore::fiberMotionSystem&,
+            const scalar
         ) const
         {}
+
+        virtual scalar frictionRatio
+        (
+            const fiberCore::vector3&,
+            const fiberCore::vector3&
+        ) const
+        {
+            return 0;
+        }
 
         virtual void report() const
         {}

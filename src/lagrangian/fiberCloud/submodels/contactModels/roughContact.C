@@ -332,23 +332,54 @@ void Foam::contactModels::roughContact::update()
 void Foam::contactModels::roughContact::addTo
 (
     const fiberParticle& p,
-    fiberCore::fiberMotionSystem& system
+    fiberCore::fiberMotionSystem& system,
+    const scalar frictionScale
 ) const
 {
+    fiberCore::contactParameters parameters(parameters_);
+    parameters.frictionScale = frictionScale;
+    records_.clear();
+
     const fiberCore::bodyState i = state(p);
     for (const label m : near_[p.id()])
     {
         fiberCore::bodyState j = states_[m];
         j.centre = i.centre + bins_->minimumImage(j.centre - i.centre);
-        fiberCore::addFiberContact
+        records_.push_back
         (
-            system, i, j, (j.centre - i.centre).normalized(), parameters_
+            fiberCore::addFiberContact
+            (
+                system, i, j, (j.centre - i.centre).normalized(), parameters
+            )
         );
     }
     fiberCore::addWallContacts
     (
-        system, i, cloud_.box().zMin(), cloud_.box().zMax(), parameters_
+        system, i, cloud_.box().zMin(), cloud_.box().zMax(), parameters,
+        records_
     );
+}
+
+
+Foam::scalar Foam::contactModels::roughContact::frictionRatio
+(
+    const fiberCore::vector3& v,
+    const fiberCore::vector3& omega
+) const
+{
+    scalar ratio = 0;
+    for (const fiberCore::contactRecord& r : records_)
+    {
+        const scalar limit = parameters_.friction*r.normalForce.norm();
+        if (r.frictionResistance > 0 && limit > 0)
+        {
+            ratio = max
+            (
+                ratio, fiberCore::frictionForce(r, v, omega).norm()/limit
+            );
+        }
+    }
+    return ratio;
 }
 
 

@@ -102,6 +102,9 @@ class roughContact
         //- Per local fiber (by id): the states within contact range
         HashTable<std::vector<label>, label, Hash<label>> near_;
 
+        //- The contacts of the last addTo
+        mutable std::vector<fiberCore::contactRecord> records_;
+
         //- This step's statistics: touching pairs, smallest gap over D
         label touching_;
         scalar smallestGap_;
@@ -140,7 +143,14 @@ public:
         virtual void addTo
         (
             const fiberParticle& p,
-            fiberCore::fiberMotionSystem& system
+            fiberCore::fiberMotionSystem& system,
+            const scalar frictionScale = 1
+        ) const;
+
+        virtual scalar frictionRatio
+        (
+            const fiberCore::vector3& v,
+            const fiberCore::vector3& omega
         ) const;
 
         virtual void report() const;
