@@ -54,8 +54,7 @@ def smallest_gaps(log):
     counts = [int(n) for n in re.findall(r"fiberCloud: (\d+) fibers", text)]
     friction = [float(r) for r in re.findall(
         r"largest friction/\(mu \|F_n\|\) ([-0-9.eE+]+)", text)]
-    smallest_gaps.friction = max(friction) if friction else 0
-    return np.array(gaps), counts
+    return np.array(gaps), counts, max(friction) if friction else 0
 
 
 def collision_case(name):
@@ -80,7 +79,7 @@ def history(case):
 
 def collision():
     case = run_solver(collision_case("collide"))
-    gaps, _ = smallest_gaps(os.path.join(case, "log.fiberFoam"))
+    gaps, _, friction = smallest_gaps(os.path.join(case, "log.fiberFoam"))
     h = history(case)
     # Separation in x by the minimum image across the cyclic faces
     x = h["x"].reshape(-1, 2)
@@ -88,7 +87,6 @@ def collision():
     dx = (x[:, 1] - x[:, 0] + 5e-4) % 1e-3 - 5e-4
     passed = dx[0] < 0 < dx[-1]
     dz0, dz1 = z[0, 1] - z[0, 0], z[-1, 1] - z[-1, 0]
-    friction = smallest_gaps.friction
     ok = (gaps.min() > -ROUGHNESS_OVER_D and passed and dz1 > dz0
           and gaps.min() < ROUGHNESS_OVER_D and friction <= 1 + 1e-6)
     print(f"collision in shear: smallest gap/D {gaps.min():.4f} (roughness"
@@ -152,12 +150,12 @@ def magnetic_pack():
            ("controlDict", "endTime", 0.5),
            ("controlDict", "writeInterval", 0.25)])
     run_solver(case)
-    gaps, counts = smallest_gaps(os.path.join(case, "log.fiberFoam"))
+    gaps, counts, friction = smallest_gaps(
+        os.path.join(case, "log.fiberFoam"))
     h = history(case)
     finite = all(np.all(np.isfinite(v)) for v in h.values())
     n = int(np.sum(h["t"] == h["t"][0]))
     aligned = np.abs(h["axis_z"][-n:]).mean()
-    friction = smallest_gaps.friction
     ok = (gaps.min() > -ROUGHNESS_OVER_D and finite and counts
           and min(counts) == max(counts) and friction <= 1 + 1e-6)
     print(f"magnetic dense pack: {counts[0]} fibers throughout "

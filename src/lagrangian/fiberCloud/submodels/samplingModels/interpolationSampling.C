@@ -39,7 +39,8 @@ Foam::samplingModels::interpolationSampling::interpolationSampling
 :
     samplingModel(dict, cloud),
     UScheme_(dict.get<word>("U")),
-    gradUScheme_(dict.get<word>("gradU"))
+    gradUScheme_(dict.get<word>("gradU")),
+    timeIndex_(-1)
 {}
 
 
@@ -50,6 +51,11 @@ void Foam::samplingModels::interpolationSampling::update
     const volVectorField& U
 )
 {
+    if (U.time().timeIndex() == timeIndex_)
+    {
+        return;
+    }
+    timeIndex_ = U.time().timeIndex();
     gradUInterp_.clear();
     gradU_.reset(new volTensorField(fvc::grad(U)));
     UInterp_ = interpolation<vector>::New(UScheme_, U);

@@ -59,6 +59,10 @@ class interpolationSampling
         autoPtr<interpolation<vector>> UInterp_;
         autoPtr<interpolation<tensor>> gradUInterp_;
 
+        //- Time step the interpolators were built in (the fluid is frozen
+        //  over the cloud's sub-steps)
+        label timeIndex_;
+
 
 public:
 

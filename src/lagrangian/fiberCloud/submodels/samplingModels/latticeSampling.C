@@ -49,7 +49,8 @@ Foam::samplingModels::latticeSampling::latticeSampling
 )
 :
     samplingModel(dict, cloud),
-    kernel_(cloud.box().kernel())
+    kernel_(cloud.box().kernel()),
+    timeIndex_(-1)
 {}
 
 
@@ -57,17 +58,21 @@ Foam::samplingModels::latticeSampling::latticeSampling
 
 void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
 {
-    const volTensorField gradU(fvc::grad(U));
-    local_.setSize(U.size());
-    forAll(local_, celli)
+    if (U.time().timeIndex() != timeIndex_)
     {
-        for (direction c = 0; c < 3; ++c)
+        timeIndex_ = U.time().timeIndex();
+        const volTensorField gradU(fvc::grad(U));
+        local_.setSize(U.size());
+        forAll(local_, celli)
         {
-            local_[celli][c] = U[celli][c];
-        }
-        for (direction c = 0; c < 9; ++c)
-        {
-            local_[celli][3 + c] = gradU[celli][c];
+            for (direction c = 0; c < 3; ++c)
+            {
+                local_[celli][c] = U[celli][c];
+            }
+            for (direction c = 0; c < 9; ++c)
+            {
+                local_[celli][3 + c] = gradU[celli][c];
+            }
         }
     }
 

@@ -57,6 +57,10 @@ class latticeSampling
         //- u and grad(u) of each local cell, as 12 numbers
         List<FixedList<scalar, 12>> local_;
 
+        //- Time step local_ was filled in (the fluid is frozen over the
+        //  cloud's sub-steps)
+        label timeIndex_;
+
         //- The same for the stencil cells of other processors, by lattice
         //  index
         HashTable<FixedList<scalar, 12>, label, Hash<label>> remote_;
