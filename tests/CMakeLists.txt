@@ -33,6 +33,26 @@ add_executable(fiberCoreTests ${fiberCoreTestSources})
 target_link_libraries(fiberCoreTests fiberCore GTest::gtest_main)
 gtest_discover_tests(fiberCoreTests TEST_PREFIX "unit.")
 
+# The vorticity-vector-potential solver's library, framework-free as well
+file(GLOB vorticityPotentialSources
+    ${FIBERFOAM_DIR}/src/vorticityPotential/*.C)
+add_library(vorticityPotential STATIC ${vorticityPotentialSources})
+target_include_directories(vorticityPotential PUBLIC
+    ${FIBERFOAM_DIR}/src/vorticityPotential)
+target_link_libraries(vorticityPotential PUBLIC Eigen3::Eigen)
+target_compile_options(vorticityPotential PRIVATE -Wall -Wextra -Werror)
+set_source_files_properties(${vorticityPotentialSources}
+    PROPERTIES LANGUAGE CXX)
+
+file(GLOB vorticityPotentialTestSources
+    ${CMAKE_CURRENT_SOURCE_DIR}/vorticityPotential/*.C)
+set_source_files_properties(${vorticityPotentialTestSources}
+    PROPERTIES LANGUAGE CXX)
+add_executable(vorticityPotentialTests ${vorticityPotentialTestSources})
+target_link_libraries(vorticityPotentialTests vorticityPotential
+    GTest::gtest_main)
+gtest_discover_tests(vorticityPotentialTests TEST_PREFIX "unit.")
+
 # Validation cases: each Allrun exits non-zero when a tolerance is missed
 foreach(case couetteStartup jefferyOrbit pulledFiber magneticFiberShear)
     add_test(NAME validation.${case}

@@ -1,0 +1,207 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Description
+    The vorticity-vector-potential flow against exact solutions: steady
+    Couette flow is kept to round-off, start-up Couette flow converges at
+    second order to the series, the fluxes follow the momentum balance
+    (Poiseuille flow driven by a uniform body force with no pressure
+    gradient), and the Stokes decay of the slowest mode has its rate.
+
+\*---------------------------------------------------------------------------*/
+
+#include "vorticityPotentialFlow.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vorticityPotential;
+
+namespace
+{
+
+const double nu = 1;
+const Eigen::Vector2d still(0, 0);
+
+// Start-up Couette flow, gap 1, top wall speed 1
+double startupVelocity(const double z, const double t)
+{
+    double u = z;
+    for (int n = 1; n < 400; ++n)
+    {
+        u += 2/M_PI*std::pow(-1, n)/n*std::sin(n*M_PI*z)
+           *std::exp(-n*n*M_PI*M_PI*nu*t);
+    }
+    return u;
+}
+
+// Advance by a time t with steps of at most diffusion number 0.4
+void advanceBy(vorticityPotentialFlow& flow, const double t)
+{
+    const double dtMax = flow.stableTimeStep(0.4, 0.5);
+    const int steps = int(std::ceil(t/dtMax));
+    for (int s = 0; s < steps; ++s)
+    {
+        flow.advance(t/steps);
+    }
+}
+
+// Largest error of the x-velocity profile against u(z) on the nodes
+template<class Profile>
+double profileError(const vorticityPotentialFlow& flow, const Profile& u)
+{
+    const boxGrid& g = flow.grid();
+    double e = 0;
+    for (int k = 0; k <= g.nz(); ++k)
+    {
+        for (int p = 0; p < g.layerSize(); ++p)
+        {
+            const double z = g.node(0, 0, k).z();
+            e = std::max
+            (
+                e, std::abs(flow.velocity()[0][p + k*g.layerSize()] - u(z))
+            );
+        }
+    }
+    return e;
+}
+
+} // End anonymous namespace
+
+
+TEST(vorticityPotentialFlow, steadyCouetteIsKept)
+{
+    const boxGrid g(Eigen::Vector3d(2, 1, 1), {6, 4, 8});
+    vorticityPotentialFlow flow(g, nu, still, Eigen::Vector2d(1, 0));
+    vectorGrid u = g.cellVectors();
+    for (int k = 0; k < g.nz(); ++k)
+    {
+        u[0].segment(k*g.layerSize(), g.layerSize()) = (k + 0.5)/g.nz();
+    }
+    flow.setVelocity(u);
+    EXPECT_NEAR(flow.flux().x(), 0.5, 1e-14);
+    advanceBy(flow, 0.1);
+
+    EXPECT_LT(profileError(flow, [](double z) { return z; }), 1e-12);
+    EXPECT_NEAR(flow.flux().x(), 0.5, 1e-12);
+    EXPECT_NEAR(flow.flux().y(), 0, 1e-14);
+    EXPECT_NEAR(flow.wallShearRate(0).x(), 1, 1e-11);
+    EXPECT_NEAR(flow.wallShearRate(1).x(), 1, 1e-11);
+}
+
+
+TEST(vorticityPotentialFlow, startupCouetteSecondOrder)
+{
+    // From rest, the top wall set moving at t = 0; flux and wall vorticity
+    // carry the whole start-up
+    std::vector<double> errors;
+    for (const int n : {10, 20, 40})
+    {
+        const boxGrid g(Eigen::Vector3d(1, 1, 1), {1, 1, n});
+        vorticityPotentialFlow flow(g, nu, still, Eigen::Vector2d(1, 0));
+        advanceBy(flow, 0.02);
+        errors.push_back
+        (
+            profileError
+            (
+                flow, [](double z) { return startupVelocity(z, 0.02); }
+            )
+        );
+    }
+    EXPECT_LT(errors.back(), 2e-3);
+    EXPECT_GT(std::log2(errors[0]/errors[1]), 1.9);
+    EXPECT_GT(std::log2(errors[1]/errors[2]), 1.9);
+}
+
+
+TEST(vorticityPotentialFlow, bodyForceDrivesPoiseuilleFlux)
+{
+    // A uniform force f along y between still walls, no pressure gradient:
+    // the flux grows at first at the rate f (no wall stress yet) and
+    // settles where the wall stresses balance the force, at
+    // v = f z (1 - z)/(2 nu), flux f/(12 nu). The scheme is exact for the
+    // quadratic profile (cubic potential, Thom's formula included); the
+    // flux, the potential's wall value, is second order
+    const double f = 3;
+    std::vector<double> fluxErrors;
+    for (const int n : {8, 16, 32})
+    {
+        const boxGrid g(Eigen::Vector3d(1, 1, 1), {2, 2, n});
+        vorticityPotentialFlow flow(g, nu, still, still);
+        vectorGrid force = g.cellVectors();
+        force[1].setConstant(f);
+        flow.setBodyForce(force);
+
+        const double dt = 1e-6;
+        flow.advance(dt);
+        EXPECT_NEAR(flow.flux().y()/dt, f, 1e-2*f);
+
+        advanceBy(flow, 3);
+        EXPECT_NEAR(flow.flux().x(), 0, 1e-14);
+        fluxErrors.push_back(std::abs(flow.flux().y() - f/(12*nu)));
+        double error = 0;
+        for (int k = 0; k <= g.nz(); ++k)
+        {
+            const double z = g.node(0, 0, k).z();
+            error = std::max
+            (
+                error,
+                std::abs(flow.velocity()[1][k*g.layerSize()] - f*z*(1 - z)/2)
+            );
+        }
+        EXPECT_LT(error, 1e-12*f);
+    }
+    EXPECT_LT(fluxErrors.back(), 3e-3*f/12);
+    EXPECT_GT(std::log2(fluxErrors[0]/fluxErrors[1]), 1.9);
+    EXPECT_GT(std::log2(fluxErrors[1]/fluxErrors[2]), 1.9);
+}
+
+
+TEST(vorticityPotentialFlow, shearWaveDecaysAtItsRateSecondOrder)
+{
+    // u = sin(k y) sin(pi z) exp(-nu (k^2 + pi^2) t) e_x solves the
+    // Navier-Stokes equations exactly between still walls (u.grad u = 0);
+    // it needs the y-dependent potential psi_z and its wall terms
+    const double k = 2*M_PI;
+    const double exact = nu*(k*k + M_PI*M_PI);
+    std::vector<double> errors;
+    for (const int n : {8, 16, 32})
+    {
+        const boxGrid g(Eigen::Vector3d(1, 1, 1), {1, n, n});
+        vorticityPotentialFlow flow(g, nu, still, still);
+        vectorGrid u = g.cellVectors();
+        for (int kc = 0; kc < g.nz(); ++kc)
+        {
+            for (int j = 0; j < g.ny(); ++j)
+            {
+                const Eigen::Vector3d c = g.cellCentre(0, j, kc);
+                u[0][g.index(0, j, kc)] =
+                    std::sin(k*c.y())*std::sin(M_PI*c.z());
+            }
+        }
+        flow.setVelocity(u);
+
+        // Rate between two times, from the largest velocity
+        advanceBy(flow, 0.01);
+        const double a0 = flow.velocity()[0].abs().maxCoeff();
+        advanceBy(flow, 0.02);
+        const double a1 = flow.velocity()[0].abs().maxCoeff();
+        errors.push_back(std::abs(std::log(a0/a1)/0.02 - exact)/exact);
+
+        // The discrete convection is not exactly curl-free for this flow:
+        // cross velocities of order h^2
+        EXPECT_LT(flow.velocity()[1].abs().maxCoeff(), 1e-4);
+        EXPECT_LT(flow.velocity()[2].abs().maxCoeff(), 1e-4);
+    }
+    EXPECT_LT(errors.back(), 1e-2);
+    EXPECT_GT(std::log2(errors[0]/errors[1]), 1.8);
+    EXPECT_GT(std::log2(errors[1]/errors[2]), 1.8);
+}
+
+
+// ************************************************************************* //
