@@ -187,16 +187,15 @@ vorticityPotential::gridOperators::nodesToCells(const vectorGrid& a) const
 
 vorticityPotential::scalarGrid vorticityPotential::gridOperators::cellsToNodes
 (
-    const scalarGrid& f,
-    const double bottom,
-    const double top
+    const scalarGrid& f
 ) const
 {
     const int m = grid_.layerSize();
     const int interior = (grid_.nz() - 1)*m;
+    const int last = grid_.nCells() - m;
     scalarGrid d(grid_.nNodes());
-    d.head(m).setConstant(bottom);
-    d.tail(m).setConstant(top);
+    d.head(m) = 1.5*f.head(m) - 0.5*f.segment(m, m);
+    d.tail(m) = 1.5*f.segment(last, m) - 0.5*f.segment(last - m, m);
     d.segment(m, interior) =
         0.5*(f.segment(m, interior) + f.segment(0, interior));
     return d;

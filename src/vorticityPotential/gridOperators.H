@@ -70,14 +70,9 @@ public:
         scalarGrid nodesToCells(const scalarGrid& f) const;
         vectorGrid nodesToCells(const vectorGrid& a) const;
 
-        //- Node values as the mean of the cells below and above, with the
-        //  given values on the bottom and top walls
-        scalarGrid cellsToNodes
-        (
-            const scalarGrid& f,
-            const double bottom,
-            const double top
-        ) const;
+        //- Node values as the mean of the cells below and above; on the
+        //  walls, linear extrapolation from the two cells next to them
+        scalarGrid cellsToNodes(const scalarGrid& f) const;
 
         //- Mean over each node layer (n_z + 1 values)
         Eigen::ArrayXd layerMeans(const scalarGrid& f) const;

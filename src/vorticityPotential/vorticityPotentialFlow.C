@@ -215,21 +215,20 @@ void vorticityPotential::vorticityPotentialFlow::setVelocity
     const vectorGrid& cellVelocity
 )
 {
+    // The cells' own wall limit, not the wall velocity, for the curl: a
+    // start that breaks no-slip (an impulsive start) becomes the vortex
+    // sheet of Thom's formula on the wall, as from rest
     vectorGrid u;
     for (int d = 0; d < 3; ++d)
     {
-        const double bottom = d < 2 ? wallVelocity_[0][d] : 0;
-        const double top = d < 2 ? wallVelocity_[1][d] : 0;
-        u[d] = operators_.cellsToNodes(cellVelocity[d], bottom, top);
+        u[d] = operators_.cellsToNodes(cellVelocity[d]);
     }
     state_.vorticity = operators_.curl(u);
 
-    // Column integrals by the trapezoidal rule on the nodes
+    // Column integrals of the cell values (the finite-volume fluxes)
     for (int d = 0; d < 2; ++d)
     {
-        const Eigen::ArrayXd mean = operators_.layerMeans(u[d]);
-        state_.flux[d] =
-            grid_.h().z()*(mean.sum() - 0.5*(mean[0] + mean[grid_.nz()]));
+        state_.flux[d] = grid_.L().z()*cellVelocity[d].mean();
     }
     update();
 }

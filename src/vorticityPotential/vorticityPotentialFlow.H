@@ -143,8 +143,9 @@ public:
             //- Body force per unit mass on the cells (kinematic)
             void setBodyForce(const vectorGrid& cellForce);
 
-            //- Start from a cell-centred velocity: node values averaged
-            //  in z, vorticity its curl, fluxes its column integrals
+            //- Start from a cell-centred velocity: vorticity the curl of
+            //  its node averages (extrapolated to the walls), fluxes its
+            //  column integrals
             void setVelocity(const vectorGrid& cellVelocity);
 
             //- Start from a saved state (restart)

@@ -167,7 +167,7 @@ TEST(gridOperators, nodeCellAveragesKeepLinearFields)
     EXPECT_LT((ops.nodesToCells(nodes) - cells).abs().maxCoeff(), 1e-14);
     EXPECT_LT
     (
-        (ops.cellsToNodes(cells, 3, 3 - 2*boxL.z()) - nodes).abs().maxCoeff(),
+        (ops.cellsToNodes(cells) - nodes).abs().maxCoeff(),
         1e-14
     );
 }

@@ -6,6 +6,7 @@ tmp<fvVectorMatrix> tUEqn
   + turbulence->divDevReff(U)
  ==
     fibers.momentumSource()
+  + bodyForce
   + fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();

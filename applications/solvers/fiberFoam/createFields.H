@@ -41,6 +41,7 @@ autoPtr<incompressible::turbulenceModel> turbulence
 );
 
 #include "createFvOptions.H"
+#include "createBodyForce.H"
 
 Info<< "Constructing the fiber cloud" << endl;
 fiberCloud fibers("fiberCloud", U);

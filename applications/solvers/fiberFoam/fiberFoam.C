@@ -21,10 +21,11 @@ Description
 
     Momentum equation, in kinematic form (p and sources over the density):
 
-        ddt(U) + div(phi U) - div(nu grad U) = - grad p + S_fibers + S_U
+        ddt(U) + div(phi U) - div(nu grad U) = - grad p + S_fibers + f + S_U
 
     where S_fibers is the fibers' momentum source (zero when one-way
-    coupled) and S_U collects the finite-volume options.
+    coupled), f the optional body force field bodyForce (per unit mass,
+    read from the start time) and S_U collects the finite-volume options.
 
 Usage
     blockMesh && fiberFoam

@@ -15,6 +15,7 @@ Description
 #define eigenConversion_H
 
 #include "tensor.H"
+#include "vector2D.H"
 #include <Eigen/Dense>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -31,6 +32,12 @@ inline Eigen::Vector3d toEigen(const vector& v)
 inline vector toFoam(const Eigen::Vector3d& v)
 {
     return vector(v(0), v(1), v(2));
+}
+
+
+inline vector2D toFoam(const Eigen::Vector2d& v)
+{
+    return vector2D(v(0), v(1));
 }
 
 

@@ -54,8 +54,8 @@ void Foam::shearBox::checkPatches() const
                 FatalErrorInFunction
                     << "wall patch " << pp.name() << " is not the plane"
                     << " z = " << zMin() << " or z = " << zMax()
-                    << ": fibers need the shear box (walls at the bottom"
-                    << " and top, cyclic sides)" << exit(FatalError);
+                    << ": the shear box has walls at the bottom"
+                    << " and top, and cyclic sides" << exit(FatalError);
             }
         }
         else if (isA<cyclicPolyPatch>(pp))
@@ -149,7 +149,7 @@ void Foam::shearBox::indexCells()
                     << "cell " << celli << " at " << c << " is off the"
                     << " uniform lattice " << n_ << " of the box "
                     << origin_ << " + " << L_
-                    << ": fibers need a uniform hexahedral box mesh"
+                    << ": the shear box needs a uniform hexahedral mesh"
                     << exit(FatalError);
             }
         }

@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Application
+    vorticityPotentialFoam
+
+Group
+    grpIncompressibleSolvers
+
+Description
+    Cross-check solver for fiberFoam's carrier fluid: the same incompressible
+    flow in the shear box (cyclic sides, walls moving uniformly in their
+    plane, no mean pressure gradient, the optional body force field
+    bodyForce) solved in the vorticity-vector-potential formulation by
+    second-order finite differences on a non-staggered grid (E & Liu 1997;
+    see vorticityPotentialFlow).
+
+    It reads the case's mesh, which must be the uniform shear box, and
+    starts from U (or from the exact state saved in
+    <time>/uniform/vorticityPotentialState). Each time step of controlDict
+    is split into explicit Runge-Kutta sub-steps within the diffusion
+    number and Courant number of system/vorticityPotentialDict
+    (maxDiffusionNumber, maxCourant; defaults 0.5, 0.5). U and vorticity
+    are written on the cells (node values averaged in z).
+
+Usage
+    blockMesh && vorticityPotentialFoam
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "boxFlowMap.H"
+#include "vorticityPotentialFlow.H"
+#include "eigenConversion.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- Start from the saved state when the dictionary has one, else from U
+void readFlowState
+(
+    const IOdictionary& state,
+    vorticityPotential::vorticityPotentialFlow& flow,
+    const volVectorField& U,
+    const boxFlowMap& boxMap
+)
+{
+    if (!state.found("vorticity"))
+    {
+        flow.setVelocity(boxMap.toGrid(U));
+        return;
+    }
+
+    Info<< "Restarting from the saved vorticity and fluxes\n" << endl;
+    const vectorField w(state.get<vectorField>("vorticity"));
+    const vector2D Q(state.get<vector2D>("flux"));
+    if (w.size() != boxMap.grid().nNodes())
+    {
+        FatalIOErrorInFunction(state)
+            << "vorticity has " << w.size() << " node values; this mesh's"
+            << " grid has " << boxMap.grid().nNodes() << exit(FatalIOError);
+    }
+    vorticityPotential::flowState s
+    {
+        boxMap.grid().nodeVectors(),
+        Eigen::Vector2d(Q.x(), Q.y())
+    };
+    forAll(w, i)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            s.vorticity[d][i] = w[i][d];
+        }
+    }
+    flow.setState(s);
+}
+
+
+//- Store the exact state for a restart
+void writeFlowState
+(
+    const vorticityPotential::vorticityPotentialFlow& flow,
+    IOdictionary& state
+)
+{
+    const vorticityPotential::vectorGrid& w = flow.vorticity();
+    vectorField nodes(w[0].size());
+    forAll(nodes, i)
+    {
+        nodes[i] = vector(w[0][i], w[1][i], w[2][i]);
+    }
+    state.set("flux", toFoam(flow.flux()));
+    state.set("vorticity", nodes);
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Vorticity-vector-potential solver of the shear box's incompressible"
+        " flow, the cross-check of fiberFoam's carrier fluid."
+    );
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createFields.H"
+
+    const vorticityPotential::boxGrid& grid = boxMap.grid();
+    Info<< "Grid " << grid.nx() << " x " << grid.ny() << " x " << grid.nz()
+        << " cells, " << grid.nNodes() << " nodes; nu = " << nu.value()
+        << "; walls (x, y): bottom " << toFoam(boxMap.wallVelocity(U, 0))
+        << ", top " << toFoam(boxMap.wallVelocity(U, 1)) << nl
+        << "Explicit step limit: diffusion number " << maxDiffusionNumber
+        << ", Courant " << maxCourant << " -> "
+        << flow.stableTimeStep(maxDiffusionNumber, maxCourant)
+        << " now" << nl << endl;
+
+    const auto writeFields = [&]()
+    {
+        const auto& ops = flow.operators();
+        boxMap.toField(ops.nodesToCells(flow.velocity()), U);
+        boxMap.toField(ops.nodesToCells(flow.vorticity()), vorticity);
+    };
+    writeFields();
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        const scalar deltaT = runTime.deltaTValue();
+        const label nSubSteps = max
+        (
+            1,
+            label
+            (
+                std::ceil
+                (
+                    deltaT/flow.stableTimeStep(maxDiffusionNumber, maxCourant)
+                  - 1e-9
+                )
+            )
+        );
+        const scalar subStep = deltaT/nSubSteps;
+        for (label s = 0; s < nSubSteps; ++s)
+        {
+            flow.advance(subStep);
+        }
+
+        Info<< "Time = " << runTime.timeName() << nl
+            << "    " << nSubSteps << " sub-steps of " << subStep
+            << ": diffusion number " << flow.diffusionNumber(subStep)
+            << ", Courant " << flow.courantNumber(subStep) << nl
+            << "    flux per width (x, y) = " << toFoam(flow.flux())
+            << "; wall shear rate du/dz bottom "
+            << flow.wallShearRate(0).x() << ", top "
+            << flow.wallShearRate(1).x() << endl;
+
+        writeFields();
+        if (runTime.writeTime())
+        {
+            writeFlowState(flow, flowState);
+        }
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
