@@ -2,14 +2,19 @@
 """Validation: start-up plane Couette flow against the analytic series.
 
 The gap is h = 1, the top wall starts at U = 1, nu = 1 (times in h^2/nu).
-The velocity u(z, t) of fiberFoam is compared with the series solution at
+The velocity u(z, t) of fiberFoam (finite volumes) and of
+vorticityPotentialFoam (vorticity-vector potential, whose flux through the
+box grows with the wall stress) is compared with the series solution at
 the sampled times, while the boundary layer is still growing.
 
   1. Accuracy at the default mesh and time step: max |u - u_exact|/U over
-     the sampled times (tolerance 0.5%).
+     the sampled times (tolerance 0.5%), each solver.
   2. Spatial order: three meshes, time step small enough that the time
-     error is far below the spatial one (order >= 1.8 required).
-  3. Time-step effect: three time steps on the finest mesh (order printed).
+     error is far below the spatial one (order >= 1.8 required), each
+     solver.
+  3. Time-step effect: three time steps on the finest mesh (order printed),
+     fiberFoam (vorticityPotentialFoam sub-steps within its explicit
+     stability limit, far below its spatial error).
 
 Writes couetteStartup.png (profiles against theory) and ends with the line
 'validation couetteStartup: ... PASS|FAIL'; the exit status follows it.
@@ -32,14 +37,17 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SAMPLE_TIMES = ("0.005", "0.02", "0.05")
 
 
-def run_case(name, nz, delta_t):
+SOLVERS = ("fiberFoam", "vorticityPotentialFoam")
+
+
+def run_case(name, nz, delta_t, solver="fiberFoam"):
     """Run the template case with nz cells across the gap; return
     {time: (z, u_x)}."""
     case = make_case(os.path.join(HERE, "case"),
-                     os.path.join(HERE, "runs", name),
+                     os.path.join(HERE, "runs", f"{solver}-{name}"),
                      [("caseParameters", "nz", nz),
                       ("controlDict", "deltaT", delta_t)])
-    run_solver(case)
+    run_solver(case, solver)
     z = cell_centres(case)[:, 2]
     order = np.argsort(z)
     return {t: (z[order],
@@ -60,16 +68,20 @@ def observed_order(errors, ratio=2.0):
 
 
 def plot(profiles, path):
+    """Profiles of both solvers ({solver: {time: (z, u)}}) and theory."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5.5, 4.5))
     zf = np.linspace(0, 1, 400)
-    for t, (z, u) in profiles.items():
+    markers = {"fiberFoam": "o", "vorticityPotentialFoam": "x"}
+    for t in SAMPLE_TIMES:
         line, = ax.plot(startup_velocity(zf, float(t), 1, 1, 1), zf,
                         label=f"theory, t = {t}")
-        ax.plot(u, z, "o", ms=3, color=line.get_color(),
-                label=f"fiberFoam, t = {t}")
+        for solver, runs in profiles.items():
+            z, u = runs[t]
+            ax.plot(u, z, markers[solver], ms=3, color=line.get_color(),
+                    mfc="none", label=f"{solver}, t = {t}")
     ax.set_xlabel("u / U")
     ax.set_ylabel("z / h")
     ax.set_title("Start-up Couette flow (t in h$^2$/$\\nu$)")
@@ -88,24 +100,36 @@ def main():
                         default=(1e-3, 5e-4, 2.5e-4))
     args = parser.parse_args()
 
-    default = run_case("default", args.nz, args.deltaT)
-    error = max_error(default)
-    print(f"default mesh nz = {args.nz}, deltaT = {args.deltaT}: "
-          f"max |u - u_exact|/U = {error:.3e}")
+    default = {solver: run_case("default", args.nz, args.deltaT, solver)
+               for solver in SOLVERS}
+    error = {solver: max_error(default[solver]) for solver in SOLVERS}
+    for solver in SOLVERS:
+        print(f"{solver}, default mesh nz = {args.nz}, deltaT = "
+              f"{args.deltaT}: max |u - u_exact|/U = {error[solver]:.3e}")
+    difference = max(np.abs(default[SOLVERS[0]][t][1]
+                            - default[SOLVERS[1]][t][1]).max()
+                     for t in SAMPLE_TIMES)
+    print(f"max |u_fiberFoam - u_vorticityPotentialFoam|/U = "
+          f"{difference:.3e}")
     plot(default, os.path.join(HERE, "couetteStartup.png"))
 
-    print(f"\nspatial convergence (deltaT = {args.fineDeltaT})")
-    print(f"{'nz':>6} {'max error/U':>14} {'order':>8}")
-    space = [max_error(run_case(f"mesh{n}", n, args.fineDeltaT))
-             for n in args.meshes]
-    space_order = observed_order(space)
-    for n, e, p in zip(args.meshes, space, [None] + space_order):
-        print(f"{n:6d} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
+    space_order, fine_runs = {}, {}
+    for solver in SOLVERS:
+        print(f"\n{solver}: spatial convergence (deltaT = "
+              f"{args.fineDeltaT})")
+        print(f"{'nz':>6} {'max error/U':>14} {'order':>8}")
+        fine_runs[solver] = [run_case(f"mesh{n}", n, args.fineDeltaT, solver)
+                             for n in args.meshes]
+        space = [max_error(profiles) for profiles in fine_runs[solver]]
+        space_order[solver] = observed_order(space)
+        for n, e, p in zip(args.meshes, space,
+                           [None] + space_order[solver]):
+            print(f"{n:6d} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
 
     finest = args.meshes[-1]
     print(f"\ntime-step convergence (nz = {finest}; error against the "
           f"finest-mesh, small-step run)")
-    reference = run_case(f"mesh{finest}", finest, args.fineDeltaT)
+    reference = fine_runs["fiberFoam"][-1]
     print(f"{'deltaT':>10} {'max diff/U':>14} {'order':>8}")
     time_errors = []
     for dt in args.steps:
@@ -119,9 +143,12 @@ def main():
 
     print(f"\nplot: {os.path.join(HERE, 'couetteStartup.png')}")
     result = Verdict("couetteStartup")
-    result.check("max error/U", error, 0.005, error <= 0.005)
-    result.check("spatial order", min(space_order), ">= 1.8",
-                 min(space_order) >= 1.8)
+    for solver in SOLVERS:
+        result.check(f"{solver} max error/U", error[solver], 0.005,
+                     error[solver] <= 0.005)
+        order = min(space_order[solver])
+        result.check(f"{solver} spatial order", order, ">= 1.8",
+                     order >= 1.8)
     return result.finish()
 
 
