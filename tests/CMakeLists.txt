@@ -54,7 +54,8 @@ target_link_libraries(vorticityPotentialTests vorticityPotential
 gtest_discover_tests(vorticityPotentialTests TEST_PREFIX "unit.")
 
 # Validation cases: each Allrun exits non-zero when a tolerance is missed
-foreach(case couetteStartup jefferyOrbit pulledFiber magneticFiberShear)
+foreach(case couetteStartup fluidCrossCheck jefferyOrbit pulledFiber
+        magneticFiberShear)
     add_test(NAME validation.${case}
              COMMAND ${FIBERFOAM_DIR}/validation/${case}/Allrun)
     set_tests_properties(validation.${case} PROPERTIES

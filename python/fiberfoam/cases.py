@@ -35,22 +35,14 @@ def run_parallel(case, n_procs, solver="fiberFoam"):
 
 def set_linear_couette(case):
     """Start from the settled Couette profile u = Uwall z/Lz (0/U)."""
-    import re
-
     import numpy as np
 
-    from .foamFields import cell_centres, read_dictionary_scalars
+    from .foamFields import (cell_centres, read_dictionary_scalars,
+                             set_internal_field)
 
     params = read_dictionary_scalars(
         os.path.join(case, "system", "caseParameters"))
-    z = cell_centres(case)[:, 2] - 0.0
-    u = params["Uwall"] * z / params["Lz"]
-    values = "\n".join(f"({x:.17g} 0 0)" for x in u)
-    path = os.path.join(case, "0", "U")
-    with open(path) as f:
-        text = f.read()
-    text = re.sub(r"internalField\s+uniform\s+\([^)]*\);",
-                  f"internalField   nonuniform List<vector>\n{u.size}\n(\n"
-                  f"{values}\n)\n;", text, count=1)
-    with open(path, "w") as f:
-        f.write(text)
+    z = cell_centres(case)[:, 2]
+    u = np.zeros((z.size, 3))
+    u[:, 0] = params["Uwall"] * z / params["Lz"]
+    set_internal_field(os.path.join(case, "0", "U"), u)

@@ -39,6 +39,21 @@ def read_internal_field(path, n_cells=None):
         else np.full(n_cells, value[0])
 
 
+def set_internal_field(path, values):
+    """Replace the uniform internalField of an ascii volVectorField file by
+    the cell values (n, 3)."""
+    rows = "\n".join(f"({x:.17g} {y:.17g} {z:.17g})" for x, y, z in values)
+    with open(path) as f:
+        text = f.read()
+    text, count = _UNIFORM.subn(
+        f"internalField   nonuniform List<vector>\n{len(values)}\n(\n"
+        f"{rows}\n)\n;", text, count=1)
+    if count != 1:
+        raise ValueError(f"{path}: no uniform internalField to replace")
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def run(case, *command, log=None):
     """Run an OpenFOAM command in a case; raise with the log tail on error."""
     name = log or "log." + os.path.basename(command[0])
