@@ -64,7 +64,8 @@ endforeach()
 
 # OpenFOAM-level tests of the fiber cloud (tests/cases): each script runs
 # fiberFoam on tests/cases/fiberBox and asserts physics or exact agreement
-foreach(test parallel restart couplingBalance badInput contacts magneticChains)
+foreach(test parallel restart couplingBalance badInput contacts magneticChains
+        vorticityPotential)
     add_test(NAME case.${test}
              COMMAND ${FIBERFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cases/${test}.py)
     set_tests_properties(case.${test} PROPERTIES LABELS case TIMEOUT 900)

@@ -33,6 +33,25 @@ def run_parallel(case, n_procs, solver="fiberFoam"):
     return case
 
 
+def check_refused(name, case, words, solver="fiberFoam", command=None):
+    """Run the solver (or command) in case; it must exit non-zero with every
+    word of words in its output. Prints a PASS/FAIL line; returns True on
+    PASS."""
+    import subprocess
+
+    result = subprocess.run(command or [solver], cwd=case,
+                            capture_output=True, text=True, timeout=300)
+    output = result.stdout + result.stderr
+    missing = [w for w in words if w not in output]
+    ok = result.returncode != 0 and not missing
+    print(f"{name}: exit {result.returncode}"
+          f"{', missing ' + str(missing) if missing else ''}: "
+          f"{'PASS' if ok else 'FAIL'}")
+    if not ok:
+        print("    " + "\n    ".join(output.splitlines()[-12:]))
+    return ok
+
+
 def set_linear_couette(case):
     """Start from the settled Couette profile u = Uwall z/Lz (0/U)."""
     import numpy as np

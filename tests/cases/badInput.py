@@ -7,11 +7,10 @@ requires a non-zero exit and the expected words in its output.
 """
 
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case  # noqa: E402
+from fiberfoam.cases import check_refused, make_case  # noqa: E402
 from fiberfoam.foamFields import run, set_entry  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -81,17 +80,7 @@ def main():
         case = make_case(os.path.join(HERE, "fiberBox"),
                          os.path.join(HERE, "runs", f"badInput{index}"))
         change(case)
-        result = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
-                                text=True, timeout=300)
-        output = result.stdout + result.stderr
-        missing = [w for w in words if w not in output]
-        ok = result.returncode != 0 and not missing
-        failures += not ok
-        print(f"{name}: exit {result.returncode}"
-              f"{', missing ' + str(missing) if missing else ''}: "
-              f"{'PASS' if ok else 'FAIL'}")
-        if not ok:
-            print("    " + "\n    ".join(output.splitlines()[-12:]))
+        failures += not check_refused(name, case, words)
     print(f"{len(CASES) - failures} passed, {failures} failed")
     return 1 if failures else 0
 

@@ -10,7 +10,8 @@ Description
     Couette flow is kept to round-off, start-up Couette flow converges at
     second order to the series, the fluxes follow the momentum balance
     (Poiseuille flow driven by a uniform body force with no pressure
-    gradient), and the Stokes decay of the slowest mode has its rate.
+    gradient), a shear wave decays at its rate, and the explicit step is
+    stable up to the four-stage Runge-Kutta bound of the Laplacian.
 
 \*---------------------------------------------------------------------------*/
 
@@ -201,6 +202,36 @@ TEST(vorticityPotentialFlow, shearWaveDecaysAtItsRateSecondOrder)
     EXPECT_LT(errors.back(), 1e-2);
     EXPECT_GT(std::log2(errors[0]/errors[1]), 1.8);
     EXPECT_GT(std::log2(errors[1]/errors[2]), 1.8);
+}
+
+
+TEST(vorticityPotentialFlow, explicitStepStableToRungeKuttaBound)
+{
+    // Noise on Couette flow: bounded at diffusion number 0.66, unbounded
+    // at 0.74; the bound for the seven-point Laplacian is 2.785/4 = 0.696
+    // (Thom's wall vorticity does not lower it)
+    const boxGrid g(Eigen::Vector3d(1, 1, 1), {8, 8, 8});
+    std::vector<double> peaks;
+    for (const double d : {0.66, 0.74})
+    {
+        vorticityPotentialFlow flow(g, nu, still, Eigen::Vector2d(1, 0));
+        vectorGrid u = g.cellVectors();
+        for (int i = 0; i < g.nCells(); ++i)
+        {
+            u[0][i] = 1e-2*std::sin(12.9898*i);
+            u[1][i] = 1e-2*std::cos(78.233*i);
+        }
+        flow.setVelocity(u);
+        const double dt = d/flow.diffusionNumber(1);
+        for (int s = 0; s < 400; ++s)
+        {
+            flow.advance(dt);
+        }
+        const double peak = flow.vorticity()[1].abs().maxCoeff();
+        peaks.push_back(std::isfinite(peak) ? peak : HUGE_VAL);
+    }
+    EXPECT_LT(peaks[0], 2);
+    EXPECT_GT(peaks[1], 1e3);
 }
 
 

@@ -72,16 +72,29 @@ IOdictionary controls
         IOobject::NO_WRITE
     )
 );
-const scalar maxDiffusionNumber =
-    controls.getCheckOrDefault<scalar>
-    (
-        "maxDiffusionNumber", 0.5, scalarMinMax::ge(SMALL)
-    );
-const scalar maxCourant =
-    controls.getCheckOrDefault<scalar>
-    (
-        "maxCourant", 0.5, scalarMinMax::ge(SMALL)
-    );
+// A positive explicit step limit of the dictionary, or its default
+const auto stepLimit = [&controls](const word& key, const scalar byDefault)
+{
+    const scalar value = controls.getOrDefault<scalar>(key, byDefault);
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(controls)
+            << key << " = " << value << ": the explicit step limits"
+            << " (maxDiffusionNumber, maxCourant) must be positive"
+            << " (defaults 0.5, 0.5)" << exit(FatalIOError);
+    }
+    return value;
+};
+const scalar maxDiffusionNumber = stepLimit("maxDiffusionNumber", 0.5);
+const scalar maxCourant = stepLimit("maxCourant", 0.5);
+if (maxDiffusionNumber > 0.68)
+{
+    WarningInFunction
+        << "maxDiffusionNumber " << maxDiffusionNumber << " is beyond the"
+        << " measured stable range (stable at 0.68, unstable at 0.70;"
+        << " four-stage Runge-Kutta's bound for the Laplacian is 0.696)"
+        << endl;
+}
 
 Info<< "Reading the shear box\n" << endl;
 const shearBox box(mesh);
