@@ -62,8 +62,9 @@ foreach(case couetteStartup fluidCrossCheck jefferyOrbit pulledFiber
         LABELS validation TIMEOUT 1800)
 endforeach()
 
-# OpenFOAM-level tests of the fiber cloud (tests/cases): each script runs
-# fiberFoam on tests/cases/fiberBox and asserts physics or exact agreement
+# OpenFOAM-level tests (tests/cases): each script runs a solver on a case
+# (tests/cases/fiberBox for the fiber cloud) and asserts physics, exact
+# agreement or a refusal with its reason
 foreach(test parallel restart couplingBalance badInput contacts magneticChains
         vorticityPotential)
     add_test(NAME case.${test}

@@ -11,6 +11,10 @@ equivalence.
      (tolerance 1%).
   2. Time-step convergence (l/D = 10, one-way, 4^3 mesh): the error for
      three steps, and its order.
+  3. The same fibers carried by vorticityPotentialFoam, the vorticity-
+     vector-potential solver, one-way and two-way coupled on 4^3 cells
+     (its explicit step, limited by h^2/nu, makes finer meshes costly in
+     this viscous box): |T/T_J - 1| (tolerance 1%).
 
 Writes jefferyOrbit.png and ends with the verdict line.
 """
@@ -33,7 +37,7 @@ GAMMA_DOT = 10.0
 DIAMETER = 1e-5
 
 
-def run_fiber(name, aspect, coupling, delta_t, cells=8):
+def run_fiber(name, aspect, coupling, delta_t, cells=8, solver="fiberFoam"):
     """Run one fiber of l/D = aspect; return (t, angle, T, T_J)."""
     re = cox_aspect_ratio(aspect)
     period = jeffery_period(GAMMA_DOT, re)
@@ -47,7 +51,7 @@ def run_fiber(name, aspect, coupling, delta_t, cells=8):
          ("caseParameters", "nx", cells),
          ("caseParameters", "ny", cells),
          ("caseParameters", "nz", cells)])
-    run_solver(case)
+    run_solver(case, solver)
     history = read_history(
         os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
     angle = flow_gradient_angle(history)
@@ -91,6 +95,22 @@ def main():
         print(f"{dt:8g} {e:12.3e} {'' if p is None else f'{p:7.2f}'}")
     print(f"observed order of the period error: {orders[-1]:.2f}")
 
+    print("\nvorticityPotentialFoam, 4^3 cells")
+    worst_vp = 0
+    vp_curves = {}
+    for aspect in args.aspects:
+        for coupling in ("oneWay", "twoWay"):
+            t, angle, T, TJ = run_fiber(
+                f"vp_lD{aspect:g}_{coupling}", aspect, coupling, args.deltaT,
+                cells=4, solver="vorticityPotentialFoam")
+            error = abs(T / TJ - 1)
+            worst_vp = max(worst_vp, error)
+            vp_curves.setdefault(aspect, (t, angle))
+            print(f"{aspect:6g} {coupling:>9} {T:12.6f} {TJ:12.6f} "
+                  f"{error:10.2e}")
+    result.check("vorticityPotentialFoam max period error", worst_vp, 0.01,
+                 worst_vp <= 0.01)
+
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -102,9 +122,13 @@ def main():
                         lw=3, alpha=0.35)
         ax.plot(t / TJ, np.degrees(angle), "--", lw=1,
                 color=line.get_color(), label=f"l/D = {aspect:g}")
+        t, angle = vp_curves[aspect]
+        ax.plot(t / TJ, np.degrees(angle), ":", lw=1.5,
+                color=line.get_color())
     ax.set_xlabel("t / T_J")
     ax.set_ylabel("angle from the flow direction [deg]")
-    ax.set_title("Jeffery orbits: fiberFoam (dashed) against theory")
+    ax.set_title("Jeffery orbits: fiberFoam (dashed), vorticityPotentialFoam"
+                 " (dotted), theory")
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "jefferyOrbit.png"), dpi=110)

@@ -28,7 +28,7 @@ Foam::boxFlowMap::boxFlowMap(const shearBox& box)
 
 vorticityPotential::vectorGrid Foam::boxFlowMap::toGrid
 (
-    const volVectorField& f
+    const vectorField& f
 ) const
 {
     vorticityPotential::vectorGrid cells = grid_.cellVectors();

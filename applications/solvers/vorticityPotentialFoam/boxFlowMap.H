@@ -59,7 +59,7 @@ public:
         const vorticityPotential::boxGrid& grid() const { return grid_; }
 
         //- Cell values in lattice order
-        vorticityPotential::vectorGrid toGrid(const volVectorField& f) const;
+        vorticityPotential::vectorGrid toGrid(const vectorField& f) const;
 
         //- Set the internal field from cell values in lattice order
         void toField

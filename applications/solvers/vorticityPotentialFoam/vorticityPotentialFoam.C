@@ -21,7 +21,10 @@ Description
 
     It reads the case's mesh, which must be the uniform shear box, and
     starts from U (or from the exact state saved in
-    <time>/uniform/vorticityPotentialState). Each time step of controlDict
+    <time>/uniform/vorticityPotentialState). When the case has a fiber
+    cloud (constant/fiberCloudProperties), the fibers move first in each
+    step, in the flow of the previous one, as in fiberFoam, and their
+    momentum source joins the body force. Each time step of controlDict
     is split into explicit Runge-Kutta sub-steps within the diffusion
     number and Courant number of system/vorticityPotentialDict
     (maxDiffusionNumber, maxCourant; defaults 0.5, 0.5). U and vorticity
@@ -36,6 +39,7 @@ Usage
 #include "boxFlowMap.H"
 #include "vorticityPotentialFlow.H"
 #include "eigenConversion.H"
+#include "fiberCloud.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -134,6 +138,16 @@ int main(int argc, char *argv[])
 
     while (runTime.loop())
     {
+        if (fibers.valid())
+        {
+            fibers->evolve();
+            const vectorField force
+            (
+                bodyForce.primitiveField() + fibers->momentumSource().field()
+            );
+            flow.setBodyForce(boxMap.toGrid(force));
+        }
+
         const scalar deltaT = runTime.deltaTValue();
         const label nSubSteps = max
         (
