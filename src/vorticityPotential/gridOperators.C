@@ -19,53 +19,34 @@ vorticityPotential::gridOperators::gridOperators(const boxGrid& grid)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-vorticityPotential::scalarGrid vorticityPotential::gridOperators::ddx
+vorticityPotential::scalarGrid
+vorticityPotential::gridOperators::periodicDerivative
 (
-    const scalarGrid& f
+    const scalarGrid& f,
+    const direction d
 ) const
 {
     const boxGrid& g = grid_;
     const int layers = f.size()/g.layerSize();
-    const double c = 0.5/g.h().x();
-    scalarGrid d(f.size());
+    const double c = 0.5/g.h()[d];
+    scalarGrid df(f.size());
     for (int k = 0; k < layers; ++k)
     {
         for (int j = 0; j < g.ny(); ++j)
         {
             for (int i = 0; i < g.nx(); ++i)
             {
-                d[g.index(i, j, k)] =
-                    c*(f[g.index(g.wrapX(i + 1), j, k)]
-                     - f[g.index(g.wrapX(i - 1), j, k)]);
+                const int up = d == x
+                    ? g.index(g.wrapX(i + 1), j, k)
+                    : g.index(i, g.wrapY(j + 1), k);
+                const int down = d == x
+                    ? g.index(g.wrapX(i - 1), j, k)
+                    : g.index(i, g.wrapY(j - 1), k);
+                df[g.index(i, j, k)] = c*(f[up] - f[down]);
             }
         }
     }
-    return d;
-}
-
-
-vorticityPotential::scalarGrid vorticityPotential::gridOperators::ddy
-(
-    const scalarGrid& f
-) const
-{
-    const boxGrid& g = grid_;
-    const int layers = f.size()/g.layerSize();
-    const double c = 0.5/g.h().y();
-    scalarGrid d(f.size());
-    for (int k = 0; k < layers; ++k)
-    {
-        for (int j = 0; j < g.ny(); ++j)
-        {
-            for (int i = 0; i < g.nx(); ++i)
-            {
-                d[g.index(i, j, k)] =
-                    c*(f[g.index(i, g.wrapY(j + 1), k)]
-                     - f[g.index(i, g.wrapY(j - 1), k)]);
-            }
-        }
-    }
-    return d;
+    return df;
 }
 
 

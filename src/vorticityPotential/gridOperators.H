@@ -36,9 +36,27 @@ namespace vorticityPotential
 
 class gridOperators
 {
+public:
+
+    //- The periodic directions
+    enum direction { x = 0, y = 1 };
+
+
+private:
+
     // Private data
 
         const boxGrid& grid_;
+
+
+    // Private member functions
+
+        //- Central derivative along a periodic direction, every layer
+        scalarGrid periodicDerivative
+        (
+            const scalarGrid& f,
+            const direction d
+        ) const;
 
 
 public:
@@ -51,8 +69,14 @@ public:
     // Member functions
 
         //- Central x- and y-derivatives of a node or cell field, every layer
-        scalarGrid ddx(const scalarGrid& f) const;
-        scalarGrid ddy(const scalarGrid& f) const;
+        scalarGrid ddx(const scalarGrid& f) const
+        {
+            return periodicDerivative(f, x);
+        }
+        scalarGrid ddy(const scalarGrid& f) const
+        {
+            return periodicDerivative(f, y);
+        }
 
         //- Central z-derivative of a node field, interior nodes
         scalarGrid ddz(const scalarGrid& f) const;

@@ -9,6 +9,7 @@ License
 
 #include "vorticityPotentialFlow.H"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -133,15 +134,10 @@ vorticityPotential::flowState vorticityPotential::vorticityPotentialFlow::rate
     setWallVorticity(potential, s.vorticity);
     velocity = velocityOf(potential);
 
-    const vectorGrid convection =
-        operators_.curl(cross(s.vorticity, velocity));
-
-    flowState r;
+    flowState r{explicitTerms(s.vorticity, velocity), forceColumn_};
     for (int d = 0; d < 3; ++d)
     {
-        r.vorticity[d] =
-            nu_*operators_.laplacian(s.vorticity[d])
-          - convection[d] + forceCurl_[d];
+        r.vorticity[d] += nu_*operators_.laplacian(s.vorticity[d]);
     }
 
     const int m = grid_.layerSize();
@@ -150,13 +146,29 @@ vorticityPotential::flowState vorticityPotential::vorticityPotentialFlow::rate
     {
         return w.segment(top, m).mean() - w.head(m).mean();
     };
-    r.flux = Eigen::Vector2d
+    r.flux += Eigen::Vector2d
     (
         nu_*wallJump(s.vorticity[1]),
        -nu_*wallJump(s.vorticity[0])
-    ) + forceColumn_;
+    );
 
     return r;
+}
+
+
+vorticityPotential::vectorGrid
+vorticityPotential::vorticityPotentialFlow::explicitTerms
+(
+    const vectorGrid& vorticity,
+    const vectorGrid& velocity
+) const
+{
+    vectorGrid e = operators_.curl(cross(vorticity, velocity));
+    for (int d = 0; d < 3; ++d)
+    {
+        e[d] = forceCurl_[d] - e[d];
+    }
+    return e;
 }
 
 
@@ -173,7 +185,8 @@ vorticityPotential::vorticityPotentialFlow::vorticityPotentialFlow
     const boxGrid& grid,
     const double nu,
     const Eigen::Vector2d& bottomVelocity,
-    const Eigen::Vector2d& topVelocity
+    const Eigen::Vector2d& topVelocity,
+    const timeScheme scheme
 )
 :
     grid_(grid),
@@ -183,7 +196,10 @@ vorticityPotential::vorticityPotentialFlow::vorticityPotentialFlow
     wallVelocity_{bottomVelocity, topVelocity},
     forceCurl_(grid.nodeVectors()),
     forceColumn_(Eigen::Vector2d::Zero()),
-    state_{grid.nodeVectors(), Eigen::Vector2d::Zero()}
+    scheme_(scheme),
+    implicitStep_(grid, poisson_, wallVelocity_),
+    state_{grid.nodeVectors(), Eigen::Vector2d::Zero()},
+    history_{state_, grid.nodeVectors(), 0}
 {
     if (!(nu > 0))
     {
@@ -230,6 +246,7 @@ void vorticityPotential::vorticityPotentialFlow::setVelocity
     {
         state_.flux[d] = grid_.L().z()*cellVelocity[d].mean();
     }
+    history_.step = 0;
     update();
 }
 
@@ -252,11 +269,21 @@ void vorticityPotential::vorticityPotentialFlow::setState
         }
     }
     state_ = state;
+    history_.step = 0;
     update();
 }
 
 
-void vorticityPotential::vorticityPotentialFlow::advance(const double dt)
+void vorticityPotential::vorticityPotentialFlow::setHistory
+(
+    const stepHistory& history
+)
+{
+    history_ = history;
+}
+
+
+void vorticityPotential::vorticityPotentialFlow::advanceRK4(const double dt)
 {
     vectorGrid potential, velocity;
 
@@ -273,6 +300,66 @@ void vorticityPotential::vorticityPotentialFlow::advance(const double dt)
     state_ = combine(state_, dt/3, k3);
     state_ = combine(state_, dt/6, k4);
     update();
+}
+
+
+void vorticityPotential::vorticityPotentialFlow::advanceSBDF2(const double dt)
+{
+    // (gamma0 w(n+1) - W)/dt = nu Lap w(n+1) + E: second order from the
+    // last two steps of the same size, else first order
+    const bool second =
+        history_.step > 0 && std::abs(history_.step - dt) < 1e-12*dt;
+    const double gamma0 = second ? 1.5 : 1;
+    const flowState& previous = history_.state;
+    const vectorGrid current =
+        explicitTerms(state_.vorticity, velocity_);
+
+    vectorGrid r;
+    for (int d = 0; d < 3; ++d)
+    {
+        const scalarGrid W = second
+            ? scalarGrid(2*state_.vorticity[d] - 0.5*previous.vorticity[d])
+            : state_.vorticity[d];
+        const scalarGrid E = second
+            ? scalarGrid(2*current[d] - history_.explicitTerms[d])
+            : current[d];
+        r[d] = (W/dt + E)/nu_;
+    }
+    const Eigen::Vector2d Q = second
+        ? Eigen::Vector2d(2*state_.flux - 0.5*previous.flux)
+        : state_.flux;
+
+    // Fluxes: gamma0 Q(n+1) = Q + dt (force + wall stresses(n+1)), with
+    // psi_x(top) = Q_y and psi_y(top) = -Q_x
+    const Eigen::Vector2d Qf = (Q + dt*forceColumn_)/gamma0;
+    const double p1 = -nu_*dt/gamma0;
+
+    history_ = stepHistory{state_, current, dt};
+    implicitStep_.solve
+    (
+        r,
+        gamma0/(nu_*dt),
+        Eigen::Vector2d(Qf.y(), -Qf.x()),
+        p1,
+        state_.vorticity,
+        potential_
+    );
+    const int top = grid_.nz()*grid_.layerSize();
+    state_.flux = Eigen::Vector2d(-potential_[1][top], potential_[0][top]);
+    velocity_ = velocityOf(potential_);
+}
+
+
+void vorticityPotential::vorticityPotentialFlow::advance(const double dt)
+{
+    if (scheme_ == timeScheme::RK4)
+    {
+        advanceRK4(dt);
+    }
+    else
+    {
+        advanceSBDF2(dt);
+    }
 }
 
 
@@ -304,7 +391,9 @@ double vorticityPotential::vorticityPotentialFlow::stableTimeStep
     const double maxCourant
 ) const
 {
-    const double diffusive = maxDiffusionNumber/diffusionNumber(1);
+    const double diffusive = scheme_ == timeScheme::RK4
+        ? maxDiffusionNumber/diffusionNumber(1)
+        : HUGE_VAL;
     const double perUnitStep = courantNumber(1);
     return perUnitStep > 0
         ? std::min(diffusive, maxCourant/perUnitStep)

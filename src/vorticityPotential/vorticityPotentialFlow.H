@@ -18,7 +18,15 @@ Description
 
     with f the body force per unit mass, given on the cells. Second-order
     central differences (gridOperators), direct FFT Poisson solves
-    (poissonSolver), classical four-stage Runge-Kutta in time.
+    (poissonSolver), and one of two time schemes:
+      - RK4: classical four-stage Runge-Kutta, explicit (the step within a
+        diffusion number of 0.696 and a Courant number);
+      - SBDF2: semi-implicit second-order backward differences, diffusion
+        and the wall vorticity implicit (implicitVorticityStep),
+        convection and forcing extrapolated from the last two steps
+        (the step within a Courant number only); its first step, and the
+        first after a change of step, is first order (backward Euler with
+        explicit convection).
 
     Walls at z = 0 and z = L_z move in their plane with uniform velocities.
     On them n x psi is uniform and d(psi_z)/dz = 0; the tangential
@@ -49,7 +57,7 @@ SourceFiles
 #define vorticityPotential_vorticityPotentialFlow_H
 
 #include "gridOperators.H"
-#include "poissonSolver.H"
+#include "implicitVorticityStep.H"
 
 namespace vorticityPotential
 {
@@ -61,6 +69,20 @@ struct flowState
     vectorGrid vorticity;
     Eigen::Vector2d flux;
 };
+
+
+//- What the two-step scheme keeps of the last step: the state, its
+//  explicit terms and the step (0: none)
+struct stepHistory
+{
+    flowState state;
+    vectorGrid explicitTerms;
+    double step;
+};
+
+
+//- The time schemes
+enum class timeScheme { RK4, SBDF2 };
 
 
 class vorticityPotentialFlow
@@ -81,7 +103,11 @@ class vorticityPotentialFlow
         vectorGrid forceCurl_;
         Eigen::Vector2d forceColumn_;
 
+        const timeScheme scheme_;
+        implicitVorticityStep implicitStep_;
+
         flowState state_;
+        stepHistory history_;
 
         //- Derived from the state: potential, velocity, rate of change
         vectorGrid potential_;
@@ -108,6 +134,13 @@ class vorticityPotentialFlow
         //- Velocity on the nodes: curl of the potential, walls' own values
         vectorGrid velocityOf(const vectorGrid& potential) const;
 
+        //- Convection and forcing, -curl(w x u) + curl(f), interior nodes
+        vectorGrid explicitTerms
+        (
+            const vectorGrid& vorticity,
+            const vectorGrid& velocity
+        ) const;
+
         //- Time derivative of a state, whose wall vorticity it sets; also
         //  returns the state's potential and velocity
         flowState rate
@@ -119,6 +152,10 @@ class vorticityPotentialFlow
 
         //- The derived fields of the current state
         void update();
+
+        //- One step of each scheme
+        void advanceRK4(const double dt);
+        void advanceSBDF2(const double dt);
 
 
 public:
@@ -132,7 +169,8 @@ public:
             const boxGrid& grid,
             const double nu,
             const Eigen::Vector2d& bottomVelocity,
-            const Eigen::Vector2d& topVelocity
+            const Eigen::Vector2d& topVelocity,
+            const timeScheme scheme = timeScheme::RK4
         );
 
 
@@ -148,17 +186,19 @@ public:
             //  column integrals
             void setVelocity(const vectorGrid& cellVelocity);
 
-            //- Start from a saved state (restart)
+            //- Start from a saved state (restart), and for SBDF2 the
+            //  saved last step
             void setState(const flowState& state);
+            void setHistory(const stepHistory& history);
 
 
         // Evolution
 
-            //- Advance by one Runge-Kutta step of dt
+            //- Advance by one step of dt
             void advance(const double dt);
 
-            //- The largest step within a diffusion number
-            //  nu dt sum(1/h^2) and a Courant number dt sum(|u_i|/h_i)
+            //- The largest step within a Courant number dt sum(|u_i|/h_i)
+            //  and, for RK4, a diffusion number nu dt sum(1/h^2)
             double stableTimeStep
             (
                 const double maxDiffusionNumber,
@@ -174,7 +214,9 @@ public:
 
             const boxGrid& grid() const { return grid_; }
             const gridOperators& operators() const { return operators_; }
+            timeScheme scheme() const { return scheme_; }
             const flowState& state() const { return state_; }
+            const stepHistory& history() const { return history_; }
             const vectorGrid& vorticity() const { return state_.vorticity; }
             const Eigen::Vector2d& flux() const { return state_.flux; }
             const vectorGrid& potential() const { return potential_; }

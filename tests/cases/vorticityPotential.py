@@ -4,12 +4,14 @@ solve with a message that says why.
 
 The forced shear box of validation/fluidCrossCheck on 12^3 cells:
 
-  - restart: run A goes 0 -> 0.02, run B goes 0 -> 0.01, stops, and is
-    restarted from 0.01; U, vorticity and the saved state at 0.02 must be
-    identical (the state is the scheme's own: node vorticity and fluxes);
+  - restart, with each time scheme: run A goes 0 -> 0.02, run B goes
+    0 -> 0.01, stops, and is restarted from 0.01; U, vorticity and the
+    saved state at 0.02 must be identical (the state is the scheme's own:
+    node vorticity and fluxes, and for SBDF2 the last step's as well);
   - bad input: a graded mesh, a wall moving out of its plane, a
-    non-Newtonian fluid, a negative step limit, -parallel, and a saved
-    state from another mesh each stop the solver, naming the cause.
+    non-Newtonian fluid, a negative step limit, an unknown time scheme,
+    -parallel, and a saved state from another mesh each stop the solver,
+    naming the cause.
 """
 
 import filecmp
@@ -47,9 +49,14 @@ def prepared(name, cells=12):
     return case
 
 
-def restart():
-    whole = run_solver(prepared("vpRestartWhole"), SOLVER)
-    halves = prepared("vpRestartHalves")
+def restart(scheme):
+    cases = []
+    for name in ("Whole", "Halves"):
+        case = prepared(f"vpRestart{scheme}{name}")
+        set_entry(case, "vorticityPotentialDict", "timeScheme", scheme)
+        cases.append(case)
+    whole, halves = cases
+    run_solver(whole, SOLVER)
     set_entry(halves, "controlDict", "endTime", 0.01)
     run_solver(halves, SOLVER)
     set_entry(halves, "controlDict", "endTime", 0.02)
@@ -61,7 +68,7 @@ def restart():
         os.path.join(whole, "0.02", f), os.path.join(halves, "0.02", f),
         shallow=False)]
     ok = not different
-    print(f"restart: {files} at t = 0.02 compared; different: "
+    print(f"restart, {scheme}: {files} at t = 0.02 compared; different: "
           f"{different or 'none'}: {'PASS' if ok else 'FAIL'}")
     return ok
 
@@ -103,6 +110,10 @@ CASES = [
      lambda case: set_entry(case, "vorticityPotentialDict", "maxCourant",
                             -1),
      ["maxCourant = -1", "must be positive"], None),
+    ("unknown time scheme",
+     lambda case: set_entry(case, "vorticityPotentialDict", "timeScheme",
+                            "CrankNicolson"),
+     ["timeScheme CrankNicolson", "RK4", "SBDF2"], None),
     ("parallel run", decomposed, ["one process", "-parallel"],
      ["mpirun", "-np", "2", SOLVER, "-parallel"]),
     ("saved state of another mesh", foreign_state,
@@ -111,12 +122,13 @@ CASES = [
 
 
 def main():
-    failures = 0 if restart() else 1
+    schemes = ("RK4", "SBDF2")
+    failures = sum(not restart(scheme) for scheme in schemes)
     for index, (name, change, words, command) in enumerate(CASES):
         case = prepared(f"vpBadInput{index}")
         change(case)
         failures += not check_refused(name, case, words, SOLVER, command)
-    total = len(CASES) + 1
+    total = len(CASES) + len(schemes)
     print(f"{total - failures} passed, {failures} failed")
     return 1 if failures else 0
 

@@ -11,7 +11,10 @@ Description
     second order to the series, the fluxes follow the momentum balance
     (Poiseuille flow driven by a uniform body force with no pressure
     gradient), a shear wave decays at its rate, and the explicit step is
-    stable up to the four-stage Runge-Kutta bound of the Laplacian.
+    stable up to the four-stage Runge-Kutta bound of the Laplacian. The
+    semi-implicit SBDF2 scheme keeps Couette and Poiseuille flow exact at
+    steps a hundred times the explicit bound, and converges at second
+    order in the step to the Runge-Kutta solution.
 
 \*---------------------------------------------------------------------------*/
 
@@ -232,6 +235,107 @@ TEST(vorticityPotentialFlow, explicitStepStableToRungeKuttaBound)
     }
     EXPECT_LT(peaks[0], 2);
     EXPECT_GT(peaks[1], 1e3);
+}
+
+
+TEST(vorticityPotentialFlow, semiImplicitExactForCouetteAndPoiseuille)
+{
+    // Steps of diffusion number 60 and 180: no limit from diffusion
+    const boxGrid g(Eigen::Vector3d(1, 1, 1), {2, 2, 16});
+    vorticityPotentialFlow couette
+    (
+        g, nu, still, Eigen::Vector2d(1, 0), timeScheme::SBDF2
+    );
+    vectorGrid u = g.cellVectors();
+    for (int k = 0; k < g.nz(); ++k)
+    {
+        u[0].segment(k*g.layerSize(), g.layerSize()) = (k + 0.5)/g.nz();
+    }
+    couette.setVelocity(u);
+    for (int s = 0; s < 20; ++s)
+    {
+        couette.advance(0.1);
+    }
+    EXPECT_LT(profileError(couette, [](double z) { return z; }), 1e-12);
+    EXPECT_NEAR(couette.flux().x(), 0.5, 1e-12);
+
+    const double f = 3;
+    vorticityPotentialFlow poiseuille(g, nu, still, still, timeScheme::SBDF2);
+    vectorGrid force = g.cellVectors();
+    force[1].setConstant(f);
+    poiseuille.setBodyForce(force);
+    for (int s = 0; s < 100; ++s)
+    {
+        poiseuille.advance(0.3);
+    }
+    double error = 0;
+    for (int k = 0; k <= g.nz(); ++k)
+    {
+        const double z = g.node(0, 0, k).z();
+        error = std::max
+        (
+            error,
+            std::abs(poiseuille.velocity()[1][k*g.layerSize()] - f*z*(1 - z)/2)
+        );
+    }
+    EXPECT_LT(error, 1e-12*f);
+}
+
+
+TEST(vorticityPotentialFlow, semiImplicitSecondOrderInTime)
+{
+    // A forced three-dimensional flow (Re of order 1) from Couette flow:
+    // SBDF2 at three steps against Runge-Kutta at a small one
+    const boxGrid g(Eigen::Vector3d(1, 1, 1), {8, 8, 8});
+    vectorGrid force = g.cellVectors();
+    vectorGrid u = g.cellVectors();
+    for (int k = 0; k < g.nz(); ++k)
+    {
+        for (int j = 0; j < g.ny(); ++j)
+        {
+            for (int i = 0; i < g.nx(); ++i)
+            {
+                const Eigen::Vector3d c = g.cellCentre(i, j, k);
+                const int n = g.index(i, j, k);
+                const double bump = std::exp
+                (
+                    -(c - Eigen::Vector3d(0.5, 0.5, 0.5)).squaredNorm()/0.05
+                );
+                force[0][n] = 20*bump;
+                force[1][n] = 20*bump*std::sin(2*M_PI*c.x());
+                u[0][n] = c.z();
+            }
+        }
+    }
+    const auto run = [&](const timeScheme scheme, const double dt)
+    {
+        vorticityPotentialFlow flow
+        (
+            g, nu, still, Eigen::Vector2d(1, 0), scheme
+        );
+        flow.setVelocity(u);
+        flow.setBodyForce(force);
+        const int steps = int(std::round(0.1/dt));
+        for (int s = 0; s < steps; ++s)
+        {
+            flow.advance(dt);
+        }
+        return flow.velocity();
+    };
+    const vectorGrid reference = run(timeScheme::RK4, 1e-3);
+    std::vector<double> errors;
+    for (const double dt : {0.02, 0.01, 0.005})
+    {
+        const vectorGrid v = run(timeScheme::SBDF2, dt);
+        double e = 0;
+        for (int d = 0; d < 3; ++d)
+        {
+            e = std::max(e, (v[d] - reference[d]).abs().maxCoeff());
+        }
+        errors.push_back(e);
+    }
+    EXPECT_GT(std::log2(errors[0]/errors[1]), 1.8);
+    EXPECT_GT(std::log2(errors[1]/errors[2]), 1.8);
 }
 
 

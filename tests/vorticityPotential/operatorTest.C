@@ -82,37 +82,41 @@ double phi(const Eigen::Vector3d& p)
     return std::sin(kx*p.x())*std::cos(ky*p.y())*std::exp(p.z());
 }
 
+// Largest interior error of a computed curl of (phi, 0, phi), whose exact
+// value is (dphi/dy, dphi/dz - dphi/dx, -dphi/dy)
+double curlError(const boxGrid& g, const vectorGrid& c)
+{
+    const scalarGrid dy = onNodes(g, [](const Eigen::Vector3d& p)
+    {
+        return -ky*std::sin(kx*p.x())*std::sin(ky*p.y())*std::exp(p.z());
+    });
+    const scalarGrid dzMinusDx = onNodes(g, [](const Eigen::Vector3d& p)
+    {
+        return phi(p)
+          - kx*std::cos(kx*p.x())*std::cos(ky*p.y())*std::exp(p.z());
+    });
+    return std::max
+    ({
+        interiorError(g, c[0], dy),
+        interiorError(g, c[1], dzMinusDx),
+        interiorError(g, c[2], -dy)
+    });
+}
+
 } // End anonymous namespace
 
 
 TEST(gridOperators, curlAndLaplacianSecondOrder)
 {
-    // a = (0, 0, phi) + (phi, 0, 0): curl = (dphi/dy, dphi/dz - dphi/dx, 0)
     std::vector<double> curlErrors, laplacianErrors;
     for (const int n : {8, 16, 32})
     {
         const boxGrid g = grid(n);
         const gridOperators ops(g);
         const scalarGrid f = onNodes(g, phi);
-        const vectorGrid c = ops.curl({f, scalarGrid::Zero(g.nNodes()), f});
-
-        const scalarGrid dy = onNodes(g, [](const Eigen::Vector3d& p)
-        {
-            return -ky*std::sin(kx*p.x())*std::sin(ky*p.y())*std::exp(p.z());
-        });
-        const scalarGrid dzMinusDx = onNodes(g, [](const Eigen::Vector3d& p)
-        {
-            return phi(p)
-              - kx*std::cos(kx*p.x())*std::cos(ky*p.y())*std::exp(p.z());
-        });
         curlErrors.push_back
         (
-            std::max
-            ({
-                interiorError(g, c[0], dy),
-                interiorError(g, c[1], dzMinusDx),
-                interiorError(g, c[2], -dy)
-            })
+            curlError(g, ops.curl({f, scalarGrid::Zero(g.nNodes()), f}))
         );
 
         const scalarGrid lap = onNodes(g, [](const Eigen::Vector3d& p)
@@ -136,21 +140,17 @@ TEST(gridOperators, curlAndLaplacianSecondOrder)
 
 TEST(gridOperators, cellCurlSecondOrder)
 {
-    // f = (phi, 0, phi) on the cells: curl = (dphi/dy, dphi/dz - dphi/dx,
-    // -dphi/dy) at the nodes
+    // (phi, 0, phi) on the cells, its curl at the nodes
     std::vector<double> errors;
     for (const int n : {8, 16, 32})
     {
         const boxGrid g = grid(n);
         const gridOperators ops(g);
         const scalarGrid f = onCells(g, phi);
-        const vectorGrid c = ops.cellCurl({f, scalarGrid::Zero(g.nCells()), f});
-        const scalarGrid dzMinusDx = onNodes(g, [](const Eigen::Vector3d& p)
-        {
-            return phi(p)
-              - kx*std::cos(kx*p.x())*std::cos(ky*p.y())*std::exp(p.z());
-        });
-        errors.push_back(interiorError(g, c[1], dzMinusDx));
+        errors.push_back
+        (
+            curlError(g, ops.cellCurl({f, scalarGrid::Zero(g.nCells()), f}))
+        );
     }
     EXPECT_GT(order(errors[0], errors[1]), 1.8);
     EXPECT_GT(order(errors[1], errors[2]), 1.9);

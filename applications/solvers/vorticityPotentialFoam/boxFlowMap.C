@@ -58,6 +58,44 @@ void Foam::boxFlowMap::toField
 }
 
 
+Foam::vectorField Foam::boxFlowMap::toList
+(
+    const vorticityPotential::vectorGrid& a
+)
+{
+    vectorField list(a[0].size());
+    forAll(list, i)
+    {
+        list[i] = vector(a[0][i], a[1][i], a[2][i]);
+    }
+    return list;
+}
+
+
+vorticityPotential::vectorGrid Foam::boxFlowMap::nodesFromList
+(
+    const vectorField& list,
+    const word& name
+) const
+{
+    if (list.size() != grid_.nNodes())
+    {
+        FatalErrorInFunction
+            << name << " has " << list.size() << " node values; this mesh's"
+            << " grid has " << grid_.nNodes() << exit(FatalError);
+    }
+    vorticityPotential::vectorGrid a = grid_.nodeVectors();
+    forAll(list, i)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            a[d][i] = list[i][d];
+        }
+    }
+    return a;
+}
+
+
 Eigen::Vector2d Foam::boxFlowMap::wallVelocity
 (
     const volVectorField& U,

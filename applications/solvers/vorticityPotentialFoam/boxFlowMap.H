@@ -68,6 +68,16 @@ public:
             volVectorField& f
         ) const;
 
+        //- Node (or any) grid values as a list, and back; stops unless
+        //  the list has the grid's node count (name: what it is, for the
+        //  message)
+        static vectorField toList(const vorticityPotential::vectorGrid& a);
+        vorticityPotential::vectorGrid nodesFromList
+        (
+            const vectorField& list,
+            const word& name
+        ) const;
+
         //- In-plane velocity (x, y) of the bottom (0) or top (1) wall from
         //  U's boundary values; stops unless uniform and tangential
         Eigen::Vector2d wallVelocity

@@ -85,9 +85,24 @@ const auto stepLimit = [&controls](const word& key, const scalar byDefault)
     }
     return value;
 };
+const word schemeName(controls.getOrDefault<word>("timeScheme", "RK4"));
+if (schemeName != "RK4" && schemeName != "SBDF2")
+{
+    FatalIOErrorInFunction(controls)
+        << "timeScheme " << schemeName << ": choose RK4 (explicit Runge-"
+        << "Kutta, step limited by diffusion) or SBDF2 (implicit diffusion"
+        << " and wall vorticity, second order)" << exit(FatalIOError);
+}
+const vorticityPotential::timeScheme scheme = schemeName == "RK4"
+    ? vorticityPotential::timeScheme::RK4
+    : vorticityPotential::timeScheme::SBDF2;
 const scalar maxDiffusionNumber = stepLimit("maxDiffusionNumber", 0.5);
 const scalar maxCourant = stepLimit("maxCourant", 0.5);
-if (maxDiffusionNumber > 0.68)
+if
+(
+    scheme == vorticityPotential::timeScheme::RK4
+ && maxDiffusionNumber > 0.68
+)
 {
     WarningInFunction
         << "maxDiffusionNumber " << maxDiffusionNumber << " is beyond the"
@@ -105,7 +120,8 @@ vorticityPotential::vorticityPotentialFlow flow
     boxMap.grid(),
     nu.value(),
     boxMap.wallVelocity(U, 0),
-    boxMap.wallVelocity(U, 1)
+    boxMap.wallVelocity(U, 1),
+    scheme
 );
 flow.setBodyForce(boxMap.toGrid(bodyForce));
 

@@ -17,7 +17,8 @@ Description
     plane, no mean pressure gradient, the optional body force field
     bodyForce) solved in the vorticity-vector-potential formulation by
     second-order finite differences on a non-staggered grid (E & Liu 1997;
-    see vorticityPotentialFlow).
+    see vorticityPotentialFlow), explicit (timeScheme RK4) or with implicit
+    diffusion and wall vorticity (timeScheme SBDF2).
 
     It reads the case's mesh, which must be the uniform shear box, and
     starts from U (or from the exact state saved in
@@ -25,10 +26,10 @@ Description
     cloud (constant/fiberCloudProperties), the fibers move first in each
     step, in the flow of the previous one, as in fiberFoam, and their
     momentum source joins the body force. Each time step of controlDict
-    is split into explicit Runge-Kutta sub-steps within the diffusion
-    number and Courant number of system/vorticityPotentialDict
-    (maxDiffusionNumber, maxCourant; defaults 0.5, 0.5). U and vorticity
-    are written on the cells (node values averaged in z).
+    is split into equal sub-steps within the Courant number and, for RK4,
+    the diffusion number of system/vorticityPotentialDict (maxCourant,
+    maxDiffusionNumber; defaults 0.5, 0.5). U and vorticity are written on
+    the cells (node values averaged in z).
 
 Usage
     blockMesh && vorticityPotentialFoam
@@ -59,45 +60,56 @@ void readFlowState
     }
 
     Info<< "Restarting from the saved vorticity and fluxes\n" << endl;
-    const vectorField w(state.get<vectorField>("vorticity"));
-    const vector2D Q(state.get<vector2D>("flux"));
-    if (w.size() != boxMap.grid().nNodes())
+    const auto flux = [&state](const word& key)
     {
-        FatalIOErrorInFunction(state)
-            << "vorticity has " << w.size() << " node values; this mesh's"
-            << " grid has " << boxMap.grid().nNodes() << exit(FatalIOError);
-    }
-    vorticityPotential::flowState s
-    {
-        boxMap.grid().nodeVectors(),
-        Eigen::Vector2d(Q.x(), Q.y())
+        const vector2D Q(state.get<vector2D>(key));
+        return Eigen::Vector2d(Q.x(), Q.y());
     };
-    forAll(w, i)
+    const auto nodes = [&](const word& key)
     {
-        for (direction d = 0; d < 3; ++d)
-        {
-            s.vorticity[d][i] = w[i][d];
-        }
+        return boxMap.nodesFromList
+        (
+            state.get<vectorField>(key), state.objectPath() + ": " + key
+        );
+    };
+    flow.setState({nodes("vorticity"), flux("flux")});
+
+    if (state.found("previousStep"))
+    {
+        flow.setHistory
+        ({
+            {nodes("previousVorticity"), flux("previousFlux")},
+            nodes("previousExplicitTerms"),
+            state.get<scalar>("previousStep")
+        });
     }
-    flow.setState(s);
 }
 
 
-//- Store the exact state for a restart
+//- Store the exact state for a restart (with SBDF2, also the last step's)
 void writeFlowState
 (
     const vorticityPotential::vorticityPotentialFlow& flow,
     IOdictionary& state
 )
 {
-    const vorticityPotential::vectorGrid& w = flow.vorticity();
-    vectorField nodes(w[0].size());
-    forAll(nodes, i)
-    {
-        nodes[i] = vector(w[0][i], w[1][i], w[2][i]);
-    }
     state.set("flux", toFoam(flow.flux()));
-    state.set("vorticity", nodes);
+    state.set("vorticity", boxFlowMap::toList(flow.vorticity()));
+
+    const vorticityPotential::stepHistory& history = flow.history();
+    if (history.step > 0)
+    {
+        state.set("previousStep", history.step);
+        state.set("previousFlux", toFoam(history.state.flux));
+        state.set
+        (
+            "previousVorticity", boxFlowMap::toList(history.state.vorticity)
+        );
+        state.set
+        (
+            "previousExplicitTerms", boxFlowMap::toList(history.explicitTerms)
+        );
+    }
 }
 
 
@@ -121,9 +133,13 @@ int main(int argc, char *argv[])
         << " cells, " << grid.nNodes() << " nodes; nu = " << nu.value()
         << "; walls (x, y): bottom " << toFoam(boxMap.wallVelocity(U, 0))
         << ", top " << toFoam(boxMap.wallVelocity(U, 1)) << nl
-        << "Explicit step limit: diffusion number " << maxDiffusionNumber
-        << ", Courant " << maxCourant << " -> "
-        << flow.stableTimeStep(maxDiffusionNumber, maxCourant)
+        << "Time scheme " << schemeName << "; step limit: Courant "
+        << maxCourant;
+    if (flow.scheme() == vorticityPotential::timeScheme::RK4)
+    {
+        Info<< ", diffusion number " << maxDiffusionNumber;
+    }
+    Info<< " -> " << flow.stableTimeStep(maxDiffusionNumber, maxCourant)
         << " now" << nl << endl;
 
     const auto writeFields = [&]()
