@@ -4,8 +4,9 @@
 The gap is h = 1, the top wall starts at U = 1, nu = 1 (times in h^2/nu).
 The velocity u(z, t) of fiberFoam (finite volumes) and of
 vorticityPotentialFoam (vorticity-vector potential, whose flux through the
-box grows with the wall stress) is compared with the series solution at
-the sampled times, while the boundary layer is still growing.
+box grows with the wall stress; both its time schemes, RK4 and SBDF2) is
+compared with the series solution at the sampled times, while the boundary
+layer is still growing.
 
   1. Accuracy at the default mesh and time step: max |u - u_exact|/U over
      the sampled times (tolerance 0.5%), each solver.
@@ -13,8 +14,8 @@ the sampled times, while the boundary layer is still growing.
      error is far below the spatial one (order >= 1.8 required), each
      solver.
   3. Time-step effect: three time steps on the finest mesh (order printed),
-     fiberFoam (vorticityPotentialFoam sub-steps within its explicit
-     stability limit, far below its spatial error).
+     fiberFoam and vorticityPotentialFoam SBDF2 (RK4 sub-steps within its
+     explicit stability limit, far below its spatial error).
 
 Writes couetteStartup.png (profiles against theory) and ends with the line
 'validation couetteStartup: ... PASS|FAIL'; the exit status follows it.
@@ -37,16 +38,26 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SAMPLE_TIMES = ("0.005", "0.02", "0.05")
 
 
-SOLVERS = ("fiberFoam", "vorticityPotentialFoam")
+# The runs compared: label -> (solver, vorticityPotentialFoam's timeScheme)
+SOLVERS = {
+    "fiberFoam": ("fiberFoam", None),
+    "vorticityPotentialFoam RK4": ("vorticityPotentialFoam", "RK4"),
+    "vorticityPotentialFoam SBDF2": ("vorticityPotentialFoam", "SBDF2"),
+}
 
 
-def run_case(name, nz, delta_t, solver="fiberFoam"):
+def run_case(name, nz, delta_t, label="fiberFoam"):
     """Run the template case with nz cells across the gap; return
     {time: (z, u_x)}."""
+    solver, scheme = SOLVERS[label]
+    entries = [("caseParameters", "nz", nz),
+               ("controlDict", "deltaT", delta_t)]
+    if scheme:
+        entries.append(("vorticityPotentialDict", "timeScheme", scheme))
     case = make_case(os.path.join(HERE, "case"),
-                     os.path.join(HERE, "runs", f"{solver}-{name}"),
-                     [("caseParameters", "nz", nz),
-                      ("controlDict", "deltaT", delta_t)])
+                     os.path.join(HERE, "runs",
+                                  f"{label.replace(' ', '-')}-{name}"),
+                     entries)
     run_solver(case, solver)
     z = cell_centres(case)[:, 2]
     order = np.argsort(z)
@@ -74,7 +85,7 @@ def plot(profiles, path):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5.5, 4.5))
     zf = np.linspace(0, 1, 400)
-    markers = {"fiberFoam": "o", "vorticityPotentialFoam": "x"}
+    markers = dict(zip(SOLVERS, "ox+"))
     for t in SAMPLE_TIMES:
         line, = ax.plot(startup_velocity(zf, float(t), 1, 1, 1), zf,
                         label=f"theory, t = {t}")
@@ -106,11 +117,11 @@ def main():
     for solver in SOLVERS:
         print(f"{solver}, default mesh nz = {args.nz}, deltaT = "
               f"{args.deltaT}: max |u - u_exact|/U = {error[solver]:.3e}")
-    difference = max(np.abs(default[SOLVERS[0]][t][1]
-                            - default[SOLVERS[1]][t][1]).max()
-                     for t in SAMPLE_TIMES)
-    print(f"max |u_fiberFoam - u_vorticityPotentialFoam|/U = "
-          f"{difference:.3e}")
+    for label in list(SOLVERS)[1:]:
+        difference = max(np.abs(default["fiberFoam"][t][1]
+                                - default[label][t][1]).max()
+                         for t in SAMPLE_TIMES)
+        print(f"max |u_fiberFoam - u_{label}|/U = {difference:.3e}")
     plot(default, os.path.join(HERE, "couetteStartup.png"))
 
     space_order, fine_runs = {}, {}
@@ -127,19 +138,24 @@ def main():
             print(f"{n:6d} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
 
     finest = args.meshes[-1]
-    print(f"\ntime-step convergence (nz = {finest}; error against the "
-          f"finest-mesh, small-step run)")
-    reference = fine_runs["fiberFoam"][-1]
-    print(f"{'deltaT':>10} {'max diff/U':>14} {'order':>8}")
-    time_errors = []
-    for dt in args.steps:
-        profiles = run_case(f"dt{dt:g}", finest, dt)
-        time_errors.append(max(np.abs(profiles[t][1] - reference[t][1]).max()
-                               for t in SAMPLE_TIMES))
-    time_order = observed_order(time_errors,
-                                args.steps[0] / args.steps[1])
-    for dt, e, p in zip(args.steps, time_errors, [None] + time_order):
-        print(f"{dt:10.3g} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
+    time_order = {}
+    for label in ("fiberFoam", "vorticityPotentialFoam SBDF2"):
+        print(f"\n{label}: time-step convergence (nz = {finest}; error "
+              f"against its finest-mesh, small-step run)")
+        reference = fine_runs[label][-1]
+        print(f"{'deltaT':>10} {'max diff/U':>14} {'order':>8}")
+        time_errors = []
+        for dt in args.steps:
+            profiles = run_case(f"dt{dt:g}", finest, dt, label)
+            time_errors.append(max(
+                np.abs(profiles[t][1] - reference[t][1]).max()
+                for t in SAMPLE_TIMES))
+        time_order[label] = observed_order(time_errors,
+                                           args.steps[0] / args.steps[1])
+        for dt, e, p in zip(args.steps, time_errors,
+                            [None] + time_order[label]):
+            print(f"{dt:10.3g} {e:14.4e} "
+                  f"{'' if p is None else f'{p:8.3f}'}")
 
     print(f"\nplot: {os.path.join(HERE, 'couetteStartup.png')}")
     result = Verdict("couetteStartup")

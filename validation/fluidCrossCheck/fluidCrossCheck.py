@@ -24,6 +24,9 @@ second order. Checks:
      cells), where the rotlet far field must agree to 1% of the peak.
   3. fiberFoam's time-step error (deltaT halved, coarsest mesh) is printed
      against the solver difference it must stay below.
+  4. vorticityPotentialFoam's semi-implicit SBDF2 scheme (one step per
+     deltaT) on the finest mesh: its max difference to fiberFoam <= 1% of
+     U, and to its own explicit RK4 run (printed).
 
 Writes fluidCrossCheck.png (profiles through the forcing, both solvers)
 and ends with the line 'validation fluidCrossCheck: ... PASS|FAIL'.
@@ -102,17 +105,20 @@ def torque_pair_forcing(centres, n, torque, separation):
     return f
 
 
-def run_pair(name, n, delta_t, forcing):
-    """Both solvers on an n^3 mesh with forcing(centres); returns the cell
-    centres and {solver: U at END_TIME}."""
+def run_pair(name, n, delta_t, forcing, scheme="RK4", solvers=SOLVERS):
+    """The solvers on an n^3 mesh with forcing(centres), and
+    vorticityPotentialFoam's time scheme; returns the cell centres and
+    {solver: U at END_TIME}."""
     velocities = {}
-    for solver in SOLVERS:
+    for solver in solvers:
         case = make_case(os.path.join(HERE, "case"),
-                         os.path.join(HERE, "runs", f"{solver}-{name}"),
+                         os.path.join(HERE, "runs",
+                                      f"{solver}-{scheme}-{name}"),
                          [("caseParameters", "nx", n),
                           ("caseParameters", "ny", n),
                           ("caseParameters", "nz", n),
-                          ("controlDict", "deltaT", delta_t)])
+                          ("controlDict", "deltaT", delta_t),
+                          ("vorticityPotentialDict", "timeScheme", scheme)])
         centres = cell_centres(case)
         set_linear_couette(case)
         set_internal_field(os.path.join(case, "0", "bodyForce"),
@@ -231,6 +237,16 @@ def main():
           f"{time_error:.2e} of U, against the solver difference "
           f"{peak[0]:.2e}")
 
+    finest = args.meshes[-1]
+    _, implicit = run_pair(f"smooth{finest}", finest, args.deltaT, forcing,
+                           "SBDF2", SOLVERS[1:])
+    implicit[SOLVERS[0]] = runs[finest][1][SOLVERS[0]]
+    sbdf2_max = difference_norms(implicit)[1]
+    sbdf2_rk4 = np.linalg.norm(implicit[SOLVERS[1]]
+                               - runs[finest][1][SOLVERS[1]], axis=1).max()
+    print(f"vorticityPotentialFoam SBDF2 on {finest}^3: max difference to "
+          f"fiberFoam {sbdf2_max:.3e} of U, to its RK4 run {sbdf2_rk4:.2e}")
+
     n = args.pairMesh
     h = 1.0 / n
     print(f"\ntorque pair on {n}^3: moment {args.torque} e_y, separation "
@@ -251,7 +267,6 @@ def main():
           f"({far_max / pair_peak:.2%} of the peak)")
 
     path = os.path.join(HERE, "fluidCrossCheck.png")
-    finest = args.meshes[-1]
     plot((*runs[finest], finest), (centres, velocities, n), path)
     print(f"\nplot: {path}")
 
@@ -262,6 +277,8 @@ def main():
     result.check("order of the difference", order, ">= 1.8", order >= 1.8)
     result.check("fiberFoam time-step effect/difference",
                  time_error / peak[0], "< 0.1", time_error < 0.1 * peak[0])
+    result.check("SBDF2 finest max difference/U", sbdf2_max, 0.01,
+                 sbdf2_max <= 0.01)
     result.check("torque pair far-field difference/peak",
                  far_max / pair_peak, 0.01, far_max <= 0.01 * pair_peak)
     return result.finish()

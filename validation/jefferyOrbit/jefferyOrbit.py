@@ -12,9 +12,9 @@ equivalence.
   2. Time-step convergence (l/D = 10, one-way, 4^3 mesh): the error for
      three steps, and its order.
   3. The same fibers carried by vorticityPotentialFoam, the vorticity-
-     vector-potential solver, one-way and two-way coupled on 4^3 cells
-     (its explicit step, limited by h^2/nu, makes finer meshes costly in
-     this viscous box): |T/T_J - 1| (tolerance 1%).
+     vector-potential solver (SBDF2: implicit diffusion, one step per
+     deltaT), one-way and two-way coupled on the same mesh:
+     |T/T_J - 1| (tolerance 1%).
 
 Writes jefferyOrbit.png and ends with the verdict line.
 """
@@ -95,14 +95,14 @@ def main():
         print(f"{dt:8g} {e:12.3e} {'' if p is None else f'{p:7.2f}'}")
     print(f"observed order of the period error: {orders[-1]:.2f}")
 
-    print("\nvorticityPotentialFoam, 4^3 cells")
+    print("\nvorticityPotentialFoam (SBDF2), 8^3 cells")
     worst_vp = 0
     vp_curves = {}
     for aspect in args.aspects:
         for coupling in ("oneWay", "twoWay"):
             t, angle, T, TJ = run_fiber(
                 f"vp_lD{aspect:g}_{coupling}", aspect, coupling, args.deltaT,
-                cells=4, solver="vorticityPotentialFoam")
+                solver="vorticityPotentialFoam")
             error = abs(T / TJ - 1)
             worst_vp = max(worst_vp, error)
             vp_curves.setdefault(aspect, (t, angle))

@@ -14,6 +14,9 @@ v0 = F/(6 pi eta a X_A) or F/(6 pi eta a Y_A).
   left is the fiber sampling its own disturbance (self-induced velocity),
   which grows with l/dx: printed as a table over four meshes. The mesh rule
   (l/dx at most the stated value) must keep it within 5%.
+  The same two-way runs on vorticityPotentialFoam (SBDF2): its error
+  against v0 + u_plane within the mesh rule (tolerance 5%) and its
+  velocity against fiberFoam's, mesh by mesh.
 
 Writes pulledFiber.png and ends with the verdict line.
 """
@@ -64,10 +67,10 @@ def delta_t(cells, L=1e-3, nu=1e-4):
     return 0.05 / steps
 
 
-def run_fiber(axis, coupling, cells):
+def run_fiber(axis, coupling, cells, solver="fiberFoam"):
     case = make_case(
         os.path.join(HERE, "case"),
-        os.path.join(HERE, "runs", f"{axis}_{coupling}_{cells}"),
+        os.path.join(HERE, "runs", f"{solver}_{axis}_{coupling}_{cells}"),
         [(PROPERTIES, "history/fibers", "all"),
          ("controlDict", "deltaT", delta_t(cells))]
         + [("caseParameters", n, cells) for n in ("nx", "ny", "nz")])
@@ -78,7 +81,7 @@ def run_fiber(axis, coupling, cells):
                 f"fibers ( ((5.01e-4 5.02e-4 5e-4) ({direction})) );\n")
     from fiberfoam.foamFields import set_entry
     set_entry(case, PROPERTIES, "coupling/type", coupling)
-    run_solver(case)
+    run_solver(case, solver)
     history = read_history(
         os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
     return case, history["t"], history["U_x"]
@@ -119,6 +122,22 @@ def main():
           f" (the fiber samples its own disturbance; the error grows about"
           f" linearly with l/dx)")
 
+    print("\nvorticityPotentialFoam (SBDF2), two-way coupled")
+    print(f"{'axis':>13} {'cells':>6} {'l/dx':>6} {'v [m/s]':>12} "
+          f"{'error':>9} {'v/v_fiberFoam - 1':>18}")
+    within_vp = []
+    for axis in ("parallel", "perpendicular"):
+        for cells in args.meshes:
+            case, _, u = run_fiber(axis, "twoWay", cells,
+                                   "vorticityPotentialFoam")
+            v0, u_plane, l_dx = expected(case, axis)
+            error = u[-1] / (v0 + u_plane) - 1
+            fv = [e for a, l, e in table if a == axis and l == l_dx][0]
+            if l_dx <= RULE:
+                within_vp.append(abs(error))
+            print(f"{axis:>13} {cells:6d} {l_dx:6.2f} {u[-1]:12.5e} "
+                  f"{error:9.2e} {(1 + error) / (1 + fv) - 1:18.2e}")
+
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -141,6 +160,9 @@ def main():
     result.check(f"two-way max error for l/dx <= {RULE}",
                  max(within) if within else float("nan"), 0.05,
                  bool(within) and max(within) <= 0.05)
+    result.check(f"vorticityPotentialFoam two-way max error for l/dx <= "
+                 f"{RULE}", max(within_vp) if within_vp else float("nan"),
+                 0.05, bool(within_vp) and max(within_vp) <= 0.05)
     return result.finish()
 
 
