@@ -5,17 +5,18 @@ Both solvers on the same cases: the unit shear box of
 validation/fluidCrossCheck (Re = 10) on n^3 meshes, from Couette flow with
 a smooth Gaussian body force, a fixed controlDict step (default 1e-3) for a
 number of steps. fiberFoam solves PISO (two pressure correctors, GAMG to
-1e-10, no relative tolerance); vorticityPotentialFoam sub-steps its explicit
-Runge-Kutta scheme within diffusion number 0.5 and Courant 0.5.
+1e-10, no relative tolerance); vorticityPotentialFoam runs both its time
+schemes: RK4 sub-stepped within diffusion number 0.5 and Courant 0.5, and
+SBDF2 (implicit diffusion) within Courant 0.5.
 
 Printed per mesh: seconds per controlDict step of each (from the solvers'
-ExecutionTime, first step excluded), vorticityPotentialFoam's sub-steps and
-cost per sub-step, and the ratio vorticityPotentialFoam/fiberFoam per step.
-Then the cost per unit of simulated time when each runs at its own largest
-stable step: fiberFoam run again at Courant 0.375 (PISO on this box was
-measured unstable at 0.75; its solver iterations grow with the step),
-vorticityPotentialFoam at its explicit limit (a sub-step costs the same
-at any size), whose diffusive part falls like h^2.
+ExecutionTime, first step excluded), RK4's sub-steps, and the ratios to
+fiberFoam. Then the cost per unit of simulated time when each runs at its
+own largest stable step: fiberFoam run again at Courant 0.375 (PISO on this
+box was measured unstable at 0.75; its solver iterations grow with the
+step), RK4 at its explicit limit (a sub-step costs the same at any size),
+whose diffusive part falls like h^2, and SBDF2 at Courant 0.375 like
+fiberFoam (its step cost does not depend on the step).
 
 A benchmark, not a test: it prints figures and passes no verdict.
 
@@ -52,16 +53,17 @@ def gaussian_force(centres):
     return f
 
 
-def run(solver, n, steps, delta_t):
+def run(solver, n, steps, delta_t, scheme="RK4"):
     """Seconds per step (first excluded) and sub-steps per step."""
-    name = f"{solver}-{n}-{delta_t:g}"
+    name = f"{solver}-{scheme}-{n}-{delta_t:g}"
     case = make_case(TEMPLATE, os.path.join(HERE, "runs", name),
                      [("caseParameters", "nx", n),
                       ("caseParameters", "ny", n),
                       ("caseParameters", "nz", n),
                       ("controlDict", "deltaT", delta_t),
                       ("controlDict", "endTime", steps * delta_t),
-                      ("controlDict", "writeInterval", 1000)])
+                      ("controlDict", "writeInterval", 1000),
+                      ("vorticityPotentialDict", "timeScheme", scheme)])
     set_linear_couette(case)
     set_internal_field(os.path.join(case, "0", "bodyForce"),
                        gaussian_force(cell_centres(case)))
@@ -83,28 +85,33 @@ def main():
     args = parser.parse_args()
 
     print(f"{args.steps} steps of {args.deltaT}; seconds per step")
-    print(f"{'mesh':>6} {'fiberFoam':>11} {'vortPot':>11} {'sub-steps':>10} "
-          f"{'per sub':>10} {'ratio':>7}")
+    print(f"{'mesh':>6} {'fiberFoam':>10} {'RK4':>10} {'(sub-steps)':>11} "
+          f"{'SBDF2':>10} {'RK4/fv':>7} {'SBDF2/fv':>9}")
     rows = []
     for n in args.meshes:
         fv, _ = run("fiberFoam", n, args.steps, args.deltaT)
-        vp, sub = run("vorticityPotentialFoam", n, args.steps, args.deltaT)
-        rows.append((n, fv, vp / sub))
-        print(f"{n:6d} {fv:11.4f} {vp:11.4f} {sub:10d} {vp / sub:10.4f} "
-              f"{vp / fv:7.3f}")
+        rk4, sub = run("vorticityPotentialFoam", n, args.steps, args.deltaT)
+        sbdf2, _ = run("vorticityPotentialFoam", n, args.steps, args.deltaT,
+                       "SBDF2")
+        rows.append((n, rk4 / sub, sbdf2))
+        print(f"{n:6d} {fv:10.4f} {rk4:10.4f} {sub:11d} {sbdf2:10.4f} "
+              f"{rk4 / fv:7.3f} {sbdf2 / fv:9.3f}")
 
-    print(f"\nat each solver's largest stable step (fiberFoam Courant "
-          f"{FIBERFOAM_COURANT} at U = 1; vorticityPotentialFoam diffusion "
-          f"number 0.5, Courant 0.5): seconds per unit simulated time")
-    print(f"{'mesh':>6} {'dt fv':>10} {'dt vp':>10} {'fiberFoam':>11} "
-          f"{'vortPot':>11} {'ratio':>7}")
-    for n, _, vp_sub in rows:
+    print(f"\nat each one's largest stable step (fiberFoam and SBDF2 at "
+          f"Courant {FIBERFOAM_COURANT}, U = 1; RK4 at diffusion number "
+          f"0.5, Courant 0.5): seconds per unit simulated time")
+    print(f"{'mesh':>6} {'dt':>9} {'dt RK4':>9} {'fiberFoam':>10} "
+          f"{'RK4':>10} {'SBDF2':>10} {'RK4/fv':>7} {'SBDF2/fv':>9}")
+    for n, rk4_sub, sbdf2 in rows:
         h = 1.0 / n
-        dt_fv = FIBERFOAM_COURANT * h
-        dt_vp = min(0.5 * h**2 / (3 * NU), 0.5 * h)
-        fv, _ = run("fiberFoam", n, args.steps, dt_fv)
-        print(f"{n:6d} {dt_fv:10.3g} {dt_vp:10.3g} {fv / dt_fv:11.2f} "
-              f"{vp_sub / dt_vp:11.2f} {vp_sub / dt_vp / (fv / dt_fv):7.3f}")
+        dt = FIBERFOAM_COURANT * h
+        dt_rk4 = min(0.5 * h**2 / (3 * NU), 0.5 * h)
+        fv, _ = run("fiberFoam", n, args.steps, dt)
+        per_time = (fv / dt, rk4_sub / dt_rk4, sbdf2 / dt)
+        print(f"{n:6d} {dt:9.3g} {dt_rk4:9.3g} {per_time[0]:10.2f} "
+              f"{per_time[1]:10.2f} {per_time[2]:10.2f} "
+              f"{per_time[1] / per_time[0]:7.3f} "
+              f"{per_time[2] / per_time[0]:9.3f}")
 
 
 if __name__ == "__main__":

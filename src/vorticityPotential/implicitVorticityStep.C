@@ -9,6 +9,8 @@ License
 
 #include "implicitVorticityStep.H"
 
+#include <utility>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void vorticityPotential::implicitVorticityStep::influence(const double shift)
@@ -83,7 +85,7 @@ void vorticityPotential::implicitVorticityStep::solve
     poisson_.solve(wz, false, shift);
     poissonSolver::spectrum psiZ = wz;
     poisson_.solve(psiZ, true);
-    vorticity[2] = transform.inverse(wz);
+    vorticity[2] = transform.inverse(std::move(wz));
     potential[2] = transform.inverse(psiZ);
 
     for (int d = 0; d < 2; ++d)
@@ -135,8 +137,8 @@ void vorticityPotential::implicitVorticityStep::solve
         }
         psi = w;
         poisson_.solve(psi, false);
-        vorticity[d] = transform.inverse(w);
-        potential[d] = transform.inverse(psi);
+        vorticity[d] = transform.inverse(std::move(w));
+        potential[d] = transform.inverse(std::move(psi));
 
         // The mean mode's top value: a linear profile
         const double jump =

@@ -9,8 +9,6 @@ License
 
 #include "layerTransform.H"
 
-#include <unsupported/Eigen/FFT>
-
 #include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -65,12 +63,12 @@ void transformLines
 // Both directions of every layer
 void transformLayers
 (
+    Eigen::FFT<double>& fft,
     const vorticityPotential::boxGrid& g,
     spectrum& s,
     const bool inverse
 )
 {
-    Eigen::FFT<double> fft;
     for (int k = 0; k <= g.nz(); ++k)
     {
         const int offset = k*g.layerSize();
@@ -114,7 +112,7 @@ vorticityPotential::layerTransform::spectrum
 vorticityPotential::layerTransform::forward(const scalarGrid& f) const
 {
     spectrum s(f.data(), f.data() + f.size());
-    transformLayers(grid_, s, false);
+    transformLayers(fft_, grid_, s, false);
     return s;
 }
 
@@ -122,7 +120,7 @@ vorticityPotential::layerTransform::forward(const scalarGrid& f) const
 vorticityPotential::scalarGrid
 vorticityPotential::layerTransform::inverse(spectrum s) const
 {
-    transformLayers(grid_, s, true);
+    transformLayers(fft_, grid_, s, true);
     scalarGrid f(s.size());
     for (std::size_t p = 0; p < s.size(); ++p)
     {
@@ -137,7 +135,8 @@ void vorticityPotential::layerTransform::solveColumn
     spectrum& s,
     const int mode,
     const double diagonal,
-    const bool neumann
+    const bool neumann,
+    const double scale
 ) const
 {
     const int m = grid_.layerSize();
@@ -149,13 +148,13 @@ void vorticityPotential::layerTransform::solveColumn
 
     // Thomas' algorithm: elimination, then back substitution
     upper[first] = (neumann ? -2 : -1)/diagonal;
-    x[first] = s[mode + first*m]/diagonal;
+    x[first] = scale*s[mode + first*m]/diagonal;
     for (int k = first + 1; k <= last; ++k)
     {
         const double lower = (neumann && k == nz) ? -2 : -1;
         const double pivot = diagonal - lower*upper[k - 1];
         upper[k] = -1/pivot;
-        x[k] = (s[mode + k*m] - lower*x[k - 1])/pivot;
+        x[k] = (scale*s[mode + k*m] - lower*x[k - 1])/pivot;
     }
     s[mode + last*m] = x[last];
     for (int k = last - 1; k >= first; --k)

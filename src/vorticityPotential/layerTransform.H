@@ -33,6 +33,8 @@ SourceFiles
 
 #include "boxGrid.H"
 
+#include <unsupported/Eigen/FFT>
+
 #include <complex>
 #include <vector>
 
@@ -52,6 +54,9 @@ private:
     // Private data
 
         const boxGrid& grid_;
+
+        //- The transform, with its plans for the two lengths
+        mutable Eigen::FFT<double> fft_;
 
         Eigen::ArrayXd eigenvalue_;
         Eigen::ArrayXd xFactor_;
@@ -78,15 +83,16 @@ public:
         double xFactor(const int mode) const { return xFactor_[mode]; }
         double yFactor(const int mode) const { return yFactor_[mode]; }
 
-        //- Solve one mode's column of s (stride: the layer size) in place
-        //  for the interior rows (Dirichlet: the wall entries are set to
-        //  zero) or for all rows (Neumann)
+        //- Solve one mode's column of s (stride: the layer size) in place,
+        //  b = scale s, for the interior rows (Dirichlet: the wall entries
+        //  are set to zero) or for all rows (Neumann)
         void solveColumn
         (
             spectrum& s,
             const int mode,
             const double diagonal,
-            const bool neumann
+            const bool neumann,
+            const double scale
         ) const;
 };
 

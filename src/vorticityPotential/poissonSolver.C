@@ -9,6 +9,8 @@ License
 
 #include "poissonSolver.H"
 
+#include <utility>
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 vorticityPotential::poissonSolver::poissonSolver(const boxGrid& grid)
@@ -39,13 +41,9 @@ void vorticityPotential::poissonSolver::solveMode
         }
         return;
     }
-    for (int k = 0; k <= grid_.nz(); ++k)
-    {
-        s[mode + k*m] *= h2;
-    }
     transform_.solveColumn
     (
-        s, mode, 2 + (transform_.eigenvalue(mode) + shift)*h2, neumann
+        s, mode, 2 + (transform_.eigenvalue(mode) + shift)*h2, neumann, h2
     );
 }
 
@@ -73,7 +71,7 @@ vorticityPotential::scalarGrid vorticityPotential::poissonSolver::solveDirichlet
 {
     spectrum s = transform_.forward(w);
     solve(s, false);
-    scalarGrid psi = transform_.inverse(s);
+    scalarGrid psi = transform_.inverse(std::move(s));
 
     // The wall values are uniform: a linear profile, harmonic, adds them
     const int m = grid_.layerSize();
@@ -93,7 +91,7 @@ vorticityPotential::scalarGrid vorticityPotential::poissonSolver::solveNeumann
 {
     spectrum s = transform_.forward(w);
     solve(s, true);
-    return transform_.inverse(s);
+    return transform_.inverse(std::move(s));
 }
 
 
