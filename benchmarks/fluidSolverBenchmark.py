@@ -15,8 +15,8 @@ fiberFoam. Then the cost per unit of simulated time when each runs at its
 own largest stable step: fiberFoam run again at Courant 0.375 (PISO on this
 box was measured unstable at 0.75; its solver iterations grow with the
 step), RK4 at its explicit limit (a sub-step costs the same at any size),
-whose diffusive part falls like h^2, and SBDF2 at Courant 0.375 like
-fiberFoam (its step cost does not depend on the step).
+whose diffusive part falls like h^2, and SBDF2 run again at fiberFoam's
+step (sub-stepped where its Courant limit 0.5 asks).
 
 A benchmark, not a test: it prints figures and passes no verdict.
 
@@ -93,7 +93,7 @@ def main():
         rk4, sub = run("vorticityPotentialFoam", n, args.steps, args.deltaT)
         sbdf2, _ = run("vorticityPotentialFoam", n, args.steps, args.deltaT,
                        "SBDF2")
-        rows.append((n, rk4 / sub, sbdf2))
+        rows.append((n, rk4 / sub))
         print(f"{n:6d} {fv:10.4f} {rk4:10.4f} {sub:11d} {sbdf2:10.4f} "
               f"{rk4 / fv:7.3f} {sbdf2 / fv:9.3f}")
 
@@ -102,11 +102,12 @@ def main():
           f"0.5, Courant 0.5): seconds per unit simulated time")
     print(f"{'mesh':>6} {'dt':>9} {'dt RK4':>9} {'fiberFoam':>10} "
           f"{'RK4':>10} {'SBDF2':>10} {'RK4/fv':>7} {'SBDF2/fv':>9}")
-    for n, rk4_sub, sbdf2 in rows:
+    for n, rk4_sub in rows:
         h = 1.0 / n
         dt = FIBERFOAM_COURANT * h
         dt_rk4 = min(0.5 * h**2 / (3 * NU), 0.5 * h)
         fv, _ = run("fiberFoam", n, args.steps, dt)
+        sbdf2, _ = run("vorticityPotentialFoam", n, args.steps, dt, "SBDF2")
         per_time = (fv / dt, rk4_sub / dt_rk4, sbdf2 / dt)
         print(f"{n:6d} {dt:9.3g} {dt_rk4:9.3g} {per_time[0]:10.2f} "
               f"{per_time[1]:10.2f} {per_time[2]:10.2f} "
