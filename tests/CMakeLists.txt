@@ -62,6 +62,13 @@ foreach(case couetteStartup fluidCrossCheck jefferyOrbit pulledFiber
         LABELS validation TIMEOUT 1800)
 endforeach()
 
+# The vorticityPotentialFoam tutorial with fiberFoam alongside: its summary
+# checks the flux's settling and the difference between the two solvers
+add_test(NAME tutorial.forcedBox
+         COMMAND bash -c "./Allrun -compare && ${FIBERFOAM_PYTHON} ./forcedBoxSummary.py --check"
+         WORKING_DIRECTORY ${FIBERFOAM_DIR}/tutorials/vorticityPotentialFoam/forcedBox)
+set_tests_properties(tutorial.forcedBox PROPERTIES LABELS tutorial TIMEOUT 900)
+
 # OpenFOAM-level tests (tests/cases): each script runs a solver on a case
 # (tests/cases/fiberBox for the fiber cloud) and asserts physics, exact
 # agreement or a refusal with its reason
