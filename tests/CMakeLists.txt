@@ -65,7 +65,7 @@ endforeach()
 # The vorticityPotentialFoam tutorial with fiberFoam alongside: its summary
 # checks the flux's settling and the difference between the two solvers
 add_test(NAME tutorial.forcedBox
-         COMMAND bash -c "./Allrun -compare && ${FIBERFOAM_PYTHON} ./forcedBoxSummary.py --check"
+         COMMAND bash -c ". ../../../etc/bashrc && ./Allclean && ./Allrun -compare && \"$FIBERFOAM_PYTHON\" ./forcedBoxSummary.py --check"
          WORKING_DIRECTORY ${FIBERFOAM_DIR}/tutorials/vorticityPotentialFoam/forcedBox)
 set_tests_properties(tutorial.forcedBox PROPERTIES LABELS tutorial TIMEOUT 900)
 
