@@ -29,8 +29,10 @@ vorticityPotential::boxGrid::boxGrid
         throw std::invalid_argument
         (
             "boxGrid: needs positive lengths, at least one cell in x and y"
-            " and two across the gap; got n = (" + std::to_string(n[0])
-          + " " + std::to_string(n[1]) + " " + std::to_string(n[2]) + ")"
+            " and two across the gap; got L = (" + std::to_string(L.x())
+          + " " + std::to_string(L.y()) + " " + std::to_string(L.z())
+          + "), n = (" + std::to_string(n[0]) + " " + std::to_string(n[1])
+          + " " + std::to_string(n[2]) + ")"
         );
     }
 }

@@ -62,7 +62,6 @@ public:
         int nx() const { return n_[0]; }
         int ny() const { return n_[1]; }
         int nz() const { return n_[2]; }
-        const std::array<int, 3>& n() const { return n_; }
         const Eigen::Vector3d& L() const { return L_; }
         const Eigen::Vector3d& h() const { return h_; }
 

@@ -56,6 +56,22 @@ public:
     using spectrum = layerTransform::spectrum;
 
 
+private:
+
+    // Private member functions
+
+        //- The column of one mode of solve
+        void solveMode
+        (
+            spectrum& s,
+            const int mode,
+            const bool neumann,
+            const double shift
+        ) const;
+
+
+public:
+
     // Constructors
 
         explicit poissonSolver(const boxGrid& grid);
@@ -71,15 +87,6 @@ public:
         void solve
         (
             spectrum& s,
-            const bool neumann,
-            const double shift = 0
-        ) const;
-
-        //- Only the column of one mode
-        void solveMode
-        (
-            spectrum& s,
-            const int mode,
             const bool neumann,
             const double shift = 0
         ) const;

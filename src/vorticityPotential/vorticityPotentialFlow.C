@@ -199,13 +199,14 @@ vorticityPotential::vorticityPotentialFlow::vorticityPotentialFlow
     scheme_(scheme),
     implicitStep_(grid, poisson_, wallVelocity_),
     state_{grid.nodeVectors(), Eigen::Vector2d::Zero()},
-    history_{state_, grid.nodeVectors(), 0}
+    history_{state_, grid.nodeVectors(), Eigen::Vector2d::Zero(), 0}
 {
     if (!(nu > 0))
     {
         throw std::invalid_argument
         (
-            "vorticityPotentialFlow: the viscosity must be positive"
+            "vorticityPotentialFlow: the viscosity must be positive, not "
+          + std::to_string(nu)
         );
     }
     update();
@@ -222,7 +223,13 @@ void vorticityPotential::vorticityPotentialFlow::setBodyForce
     forceCurl_ = operators_.cellCurl(cellForce);
     forceColumn_ =
         grid_.L().z()*Eigen::Vector2d(cellForce[0].mean(), cellForce[1].mean());
-    update();
+
+    // RK4's rate of the current state includes the force; SBDF2 takes it
+    // at the next step
+    if (scheme_ == timeScheme::RK4)
+    {
+        update();
+    }
 }
 
 
@@ -253,24 +260,36 @@ void vorticityPotential::vorticityPotentialFlow::setVelocity
 
 void vorticityPotential::vorticityPotentialFlow::setState
 (
-    const flowState& state
+    const flowState& state,
+    const vectorGrid& potential
 )
 {
-    for (const scalarGrid& w : state.vorticity)
+    for (const vectorGrid* a : {&state.vorticity, &potential})
     {
-        if (w.size() != grid_.nNodes())
+        for (const scalarGrid& c : *a)
         {
-            throw std::invalid_argument
-            (
-                "vorticityPotentialFlow: a saved vorticity has "
-              + std::to_string(w.size()) + " values, the grid "
-              + std::to_string(grid_.nNodes()) + " nodes"
-            );
+            if (c.size() != grid_.nNodes())
+            {
+                throw std::invalid_argument
+                (
+                    "vorticityPotentialFlow: a saved field has "
+                  + std::to_string(c.size()) + " values, the grid "
+                  + std::to_string(grid_.nNodes()) + " nodes"
+                );
+            }
         }
     }
     state_ = state;
     history_.step = 0;
-    update();
+    if (scheme_ == timeScheme::RK4)
+    {
+        update();
+    }
+    else
+    {
+        potential_ = potential;
+        velocity_ = velocityOf(potential_);
+    }
 }
 
 
@@ -328,13 +347,16 @@ void vorticityPotential::vorticityPotentialFlow::advanceSBDF2(const double dt)
     const Eigen::Vector2d Q = second
         ? Eigen::Vector2d(2*state_.flux - 0.5*previous.flux)
         : state_.flux;
+    const Eigen::Vector2d F = second
+        ? Eigen::Vector2d(2*forceColumn_ - history_.forceColumn)
+        : forceColumn_;
 
     // Fluxes: gamma0 Q(n+1) = Q + dt (force + wall stresses(n+1)), with
     // psi_x(top) = Q_y and psi_y(top) = -Q_x
-    const Eigen::Vector2d Qf = (Q + dt*forceColumn_)/gamma0;
+    const Eigen::Vector2d Qf = (Q + dt*F)/gamma0;
     const double p1 = -nu_*dt/gamma0;
 
-    history_ = stepHistory{state_, current, dt};
+    history_ = stepHistory{state_, current, forceColumn_, dt};
     implicitStep_.solve
     (
         r,

@@ -72,11 +72,12 @@ struct flowState
 
 
 //- What the two-step scheme keeps of the last step: the state, its
-//  explicit terms and the step (0: none)
+//  explicit terms, the force's column integral and the step (0: none)
 struct stepHistory
 {
     flowState state;
     vectorGrid explicitTerms;
+    Eigen::Vector2d forceColumn;
     double step;
 };
 
@@ -173,6 +174,10 @@ public:
             const timeScheme scheme = timeScheme::RK4
         );
 
+        //- Not copyable: the implicit step refers to the Poisson solver
+        vorticityPotentialFlow(const vorticityPotentialFlow&) = delete;
+        void operator=(const vorticityPotentialFlow&) = delete;
+
 
     // Member functions
 
@@ -186,9 +191,15 @@ public:
             //  column integrals
             void setVelocity(const vectorGrid& cellVelocity);
 
-            //- Start from a saved state (restart), and for SBDF2 the
-            //  saved last step
-            void setState(const flowState& state);
+            //- Start from a saved state and the potential saved with it
+            //  (restart): SBDF2 continues from that potential exactly, RK4
+            //  solves for it again as after each of its steps; for SBDF2
+            //  then also the saved last step
+            void setState
+            (
+                const flowState& state,
+                const vectorGrid& potential
+            );
             void setHistory(const stepHistory& history);
 
 
@@ -215,7 +226,6 @@ public:
             const boxGrid& grid() const { return grid_; }
             const gridOperators& operators() const { return operators_; }
             timeScheme scheme() const { return scheme_; }
-            const flowState& state() const { return state_; }
             const stepHistory& history() const { return history_; }
             const vectorGrid& vorticity() const { return state_.vorticity; }
             const Eigen::Vector2d& flux() const { return state_.flux; }

@@ -34,13 +34,15 @@ SOLVER = "vorticityPotentialFoam"
 
 
 def prepared(name, cells=12):
-    """The forced box from Couette flow, 10 steps per 0.01."""
+    """The forced box from Couette flow, 10 steps per 0.01, without the
+    fiber cloud (whose coupling refreshes the flow every step)."""
     case = make_case(TEMPLATE, os.path.join(HERE, "runs", name),
                      [("caseParameters", "nx", cells),
                       ("caseParameters", "ny", cells),
                       ("caseParameters", "nz", cells),
                       ("controlDict", "endTime", 0.02),
                       ("controlDict", "writeInterval", 0.01)])
+    os.remove(os.path.join(case, "constant", "fiberCloudProperties"))
     set_linear_couette(case)
     centres = cell_centres(case)
     force = np.zeros_like(centres)

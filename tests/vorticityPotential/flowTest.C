@@ -13,7 +13,7 @@ Description
     gradient), a shear wave decays at its rate, and the explicit step is
     stable up to the four-stage Runge-Kutta bound of the Laplacian. The
     semi-implicit SBDF2 scheme keeps Couette and Poiseuille flow exact at
-    steps a hundred times the explicit bound, and converges at second
+    steps 38 and 114 times the explicit bound, and converges at second
     order in the step to the Runge-Kutta solution.
 
 \*---------------------------------------------------------------------------*/
@@ -211,8 +211,10 @@ TEST(vorticityPotentialFlow, shearWaveDecaysAtItsRateSecondOrder)
 TEST(vorticityPotentialFlow, explicitStepStableToRungeKuttaBound)
 {
     // Noise on Couette flow: bounded at diffusion number 0.66, unbounded
-    // at 0.74; the bound for the seven-point Laplacian is 2.785/4 = 0.696
-    // (Thom's wall vorticity does not lower it)
+    // at 0.74, either side of the bound for the seven-point Laplacian,
+    // 2.785/4 = 0.696 (Thom's wall vorticity does not lower it: 0.68
+    // stable and 0.70 unstable over 1500 steps on 16^3 and 32^3 grids;
+    // the margins here keep the test short)
     const boxGrid g(Eigen::Vector3d(1, 1, 1), {8, 8, 8});
     std::vector<double> peaks;
     for (const double d : {0.66, 0.74})
@@ -240,7 +242,7 @@ TEST(vorticityPotentialFlow, explicitStepStableToRungeKuttaBound)
 
 TEST(vorticityPotentialFlow, semiImplicitExactForCouetteAndPoiseuille)
 {
-    // Steps of diffusion number 60 and 180: no limit from diffusion
+    // Steps of diffusion number 26 and 79: no limit from diffusion
     const boxGrid g(Eigen::Vector3d(1, 1, 1), {2, 2, 16});
     vorticityPotentialFlow couette
     (

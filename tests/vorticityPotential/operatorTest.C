@@ -8,8 +8,9 @@ License
 Description
     The discrete operators of the vorticity-vector-potential solver against
     manufactured solutions: curl, Laplacian and the cell curl converge at
-    second order; the FFT Poisson solves satisfy the discrete equations to
-    round-off and converge at second order with Dirichlet and Neumann walls.
+    second order; the FFT Poisson solves converge at second order with
+    Dirichlet and Neumann walls, and the Dirichlet Poisson and Helmholtz
+    solves satisfy their discrete equations to round-off.
 
 \*---------------------------------------------------------------------------*/
 
@@ -203,6 +204,18 @@ TEST(poissonSolver, dirichletExactDiscreteSolveAndSecondOrder)
         );
         EXPECT_DOUBLE_EQ(solution[0], 0.3);
         EXPECT_DOUBLE_EQ(solution[g.nNodes() - 1], 1.0);
+
+        // The Helmholtz equation of implicit diffusion, (sigma - Lap) w = r
+        const double sigma = 7.5;
+        const poissonSolver solver(g);
+        poissonSolver::spectrum s = solver.transform().forward(rhs);
+        solver.solve(s, false, sigma);
+        const scalarGrid w = solver.transform().inverse(s);
+        EXPECT_LT
+        (
+            interiorError(g, sigma*w - ops.laplacian(w), rhs),
+            1e-10*rhs.abs().maxCoeff()
+        );
 
         errors.push_back((solution - onNodes(g, psi)).abs().maxCoeff());
     }

@@ -7,8 +7,8 @@ both solvers run to t = 0.2 with the same cell force field (0/bodyForce):
 
   - smooth forcing of fixed width sigma, three localised features: a
     Gaussian force along x, one along y, and a smooth couple about y
-    (zero net force); the force along x has a net total, so the box's
-    flux grows with it;
+    (zero net force); the forces along x and y have net totals, so the
+    box's fluxes grow with them;
   - the singular force pair a fiber's torque gives the fluid, put on the
     cells by the cloud-in-cell kernel of the two-way coupling, on one mesh.
 
@@ -22,8 +22,8 @@ second order. Checks:
   2. Torque pair on one mesh: the difference is printed against the
      disturbance's peak, near the pair and away from it (beyond four
      cells), where the rotlet far field must agree to 1% of the peak.
-  3. fiberFoam's time-step error (deltaT halved, coarsest mesh) is printed
-     against the solver difference it must stay below.
+  3. fiberFoam's time-step error (deltaT halved, coarsest mesh) must stay
+     below a tenth of the solver difference there.
   4. vorticityPotentialFoam's semi-implicit SBDF2 scheme (one step per
      deltaT) on the finest mesh: its max difference to fiberFoam <= 1% of
      U, and to its own explicit RK4 run (printed).
@@ -230,7 +230,7 @@ def main():
 
     coarse = args.meshes[0]
     _, halved = run_pair(f"smooth{coarse}-halfStep", coarse,
-                         args.deltaT / 2, forcing)
+                         args.deltaT / 2, forcing, solvers=SOLVERS[:1])
     time_error = np.linalg.norm(
         runs[coarse][1][SOLVERS[0]] - halved[SOLVERS[0]], axis=1).max()
     print(f"fiberFoam time-step effect ({coarse}^3, deltaT halved): max "

@@ -132,7 +132,8 @@ Eigen::Vector2d Foam::boxFlowMap::wallVelocity
     }
 
     FatalErrorInFunction
-        << "no wall patch at z = " << zWall << exit(FatalError);
+        << "no patch of type wall at z = " << zWall << ": the shear box's"
+        << " bottom and top are wall patches" << exit(FatalError);
     return Eigen::Vector2d::Zero();
 }
 

@@ -72,7 +72,8 @@ void readFlowState
             state.get<vectorField>(key), state.objectPath() + ": " + key
         );
     };
-    flow.setState({nodes("vorticity"), flux("flux")});
+    const vorticityPotential::vectorGrid vorticity = nodes("vorticity");
+    flow.setState({vorticity, flux("flux")}, nodes("potential"));
 
     if (state.found("previousStep"))
     {
@@ -80,6 +81,7 @@ void readFlowState
         ({
             {nodes("previousVorticity"), flux("previousFlux")},
             nodes("previousExplicitTerms"),
+            flux("previousForceColumn"),
             state.get<scalar>("previousStep")
         });
     }
@@ -95,12 +97,14 @@ void writeFlowState
 {
     state.set("flux", toFoam(flow.flux()));
     state.set("vorticity", boxFlowMap::toList(flow.vorticity()));
+    state.set("potential", boxFlowMap::toList(flow.potential()));
 
     const vorticityPotential::stepHistory& history = flow.history();
     if (history.step > 0)
     {
         state.set("previousStep", history.step);
         state.set("previousFlux", toFoam(history.state.flux));
+        state.set("previousForceColumn", toFoam(history.forceColumn));
         state.set
         (
             "previousVorticity", boxFlowMap::toList(history.state.vorticity)
@@ -139,8 +143,17 @@ int main(int argc, char *argv[])
     {
         Info<< ", diffusion number " << maxDiffusionNumber;
     }
-    Info<< " -> " << flow.stableTimeStep(maxDiffusionNumber, maxCourant)
-        << " now" << nl << endl;
+    const scalar stepLimitNow =
+        flow.stableTimeStep(maxDiffusionNumber, maxCourant);
+    Info<< " -> ";
+    if (std::isfinite(stepLimitNow))
+    {
+        Info<< stepLimitNow << " now" << nl << endl;
+    }
+    else
+    {
+        Info<< "none at rest" << nl << endl;
+    }
 
     const auto writeFields = [&]()
     {

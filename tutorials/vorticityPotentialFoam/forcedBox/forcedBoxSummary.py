@@ -22,7 +22,7 @@ from fiberfoam.foamFields import (  # noqa: E402
 
 
 def log_history(path):
-    """Times, fluxes (x, y) and top-wall shear rate from the solver log."""
+    """Times and fluxes (x, y) from the solver log."""
     with open(path) as f:
         text = f.read()
     times = [float(t) for t in re.findall(r"^Time = (\S+)", text, re.M)]
