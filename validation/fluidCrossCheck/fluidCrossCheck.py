@@ -27,6 +27,9 @@ second order. Checks:
   4. vorticityPotentialFoam's semi-implicit SBDF2 scheme (one step per
      deltaT) on the finest mesh: its max difference to fiberFoam <= 1% of
      U, and to its own explicit RK4 run (printed).
+  5. What SBDF2's step costs: on the coarsest mesh, steps from 2e-3 to
+     0.1 (Courant numbers up to about 3, no sub-steps) against RK4 there;
+     the order over the three smallest steps >= 1.8.
 
 Writes fluidCrossCheck.png (profiles through the forcing, both solvers)
 and ends with the line 'validation fluidCrossCheck: ... PASS|FAIL'.
@@ -53,6 +56,9 @@ END_TIME = "0.2"
 FORCE_X_CENTRE = np.array([0.3, 0.3, 0.4])
 FORCE_Y_CENTRE = np.array([0.7, 0.3, 0.6])
 COUPLE_CENTRE = np.array([0.5, 0.75, 0.5])
+
+# SBDF2 steps of the step study (divisors of END_TIME)
+SBDF2_STEPS = (0.002, 0.004, 0.008, 0.04, 0.1)
 
 # The torque pair: centre off the cell centres, moment about y
 PAIR_CENTRE = np.array([0.52, 0.47, 0.51])
@@ -105,10 +111,11 @@ def torque_pair_forcing(centres, n, torque, separation):
     return f
 
 
-def run_pair(name, n, delta_t, forcing, scheme="RK4", solvers=SOLVERS):
+def run_pair(name, n, delta_t, forcing, scheme="RK4", solvers=SOLVERS,
+             entries=()):
     """The solvers on an n^3 mesh with forcing(centres), and
-    vorticityPotentialFoam's time scheme; returns the cell centres and
-    {solver: U at END_TIME}."""
+    vorticityPotentialFoam's time scheme (and more dictionary entries);
+    returns the cell centres and {solver: U at END_TIME}."""
     velocities = {}
     for solver in solvers:
         case = make_case(os.path.join(HERE, "case"),
@@ -118,7 +125,8 @@ def run_pair(name, n, delta_t, forcing, scheme="RK4", solvers=SOLVERS):
                           ("caseParameters", "ny", n),
                           ("caseParameters", "nz", n),
                           ("controlDict", "deltaT", delta_t),
-                          ("vorticityPotentialDict", "timeScheme", scheme)])
+                          ("vorticityPotentialDict", "timeScheme", scheme)]
+                         + list(entries))
         centres = cell_centres(case)
         set_linear_couette(case)
         set_internal_field(os.path.join(case, "0", "bodyForce"),
@@ -247,6 +255,20 @@ def main():
     print(f"vorticityPotentialFoam SBDF2 on {finest}^3: max difference to "
           f"fiberFoam {sbdf2_max:.3e} of U, to its RK4 run {sbdf2_rk4:.2e}")
 
+    print(f"\nSBDF2 step on {coarse}^3 (no sub-steps) against RK4 there")
+    print(f"{'deltaT':>8} {'max diff/U':>12}")
+    step_errors = []
+    for dt in SBDF2_STEPS:
+        _, v = run_pair(f"smooth{coarse}-step{dt:g}", coarse, dt, forcing,
+                        "SBDF2", SOLVERS[1:],
+                        [("vorticityPotentialDict", "maxCourant", 100)])
+        step_errors.append(np.linalg.norm(
+            v[SOLVERS[1]] - runs[coarse][1][SOLVERS[1]], axis=1).max())
+        print(f"{dt:8g} {step_errors[-1]:12.3e}")
+    step_order = observed_order(step_errors[2::-1], [1, 2, 4])
+    print("order over the three smallest steps: "
+          + ", ".join(f"{p:.2f}" for p in step_order))
+
     n = args.pairMesh
     h = 1.0 / n
     print(f"\ntorque pair on {n}^3: moment {args.torque} e_y, separation "
@@ -279,6 +301,8 @@ def main():
                  time_error / peak[0], "< 0.1", time_error < 0.1 * peak[0])
     result.check("SBDF2 finest max difference/U", sbdf2_max, 0.01,
                  sbdf2_max <= 0.01)
+    result.check("SBDF2 order in the step", min(step_order), ">= 1.8",
+                 min(step_order) >= 1.8)
     result.check("torque pair far-field difference/peak",
                  far_max / pair_peak, 0.01, far_max <= 0.01 * pair_peak)
     return result.finish()
