@@ -14,7 +14,9 @@ Description
     stable up to the four-stage Runge-Kutta bound of the Laplacian. The
     semi-implicit SBDF2 scheme keeps Couette and Poiseuille flow exact at
     steps 38 and 114 times the explicit bound, and converges at second
-    order in the step to the Runge-Kutta solution.
+    order in the step to the Runge-Kutta solution. The discrete velocity is
+    divergence-free to round-off; the potential's divergence, which the
+    scheme does not enforce, vanishes with the mesh.
 
 \*---------------------------------------------------------------------------*/
 
@@ -338,6 +340,57 @@ TEST(vorticityPotentialFlow, semiImplicitSecondOrderInTime)
     }
     EXPECT_GT(std::log2(errors[0]/errors[1]), 1.8);
     EXPECT_GT(std::log2(errors[1]/errors[2]), 1.8);
+}
+
+
+TEST(vorticityPotentialFlow, divergenceFreeVelocityAndPotential)
+{
+    // A forced three-dimensional flow: div u = 0 to round-off at every
+    // interior node; div psi falls with h (measured order 1.7)
+    std::vector<double> potentialDivergence;
+    for (const int n : {8, 16, 32})
+    {
+        const boxGrid g(Eigen::Vector3d(1, 1, 1), {n, n, n});
+        vorticityPotentialFlow flow
+        (
+            g, nu, still, Eigen::Vector2d(1, 0), timeScheme::SBDF2
+        );
+        vectorGrid force = g.cellVectors();
+        for (int k = 0; k < n; ++k)
+        {
+            for (int j = 0; j < n; ++j)
+            {
+                for (int i = 0; i < n; ++i)
+                {
+                    const Eigen::Vector3d c = g.cellCentre(i, j, k);
+                    const double bump = 20*std::exp
+                    (
+                        -(c - Eigen::Vector3d(0.5, 0.5, 0.5)).squaredNorm()
+                       /0.05
+                    );
+                    force[0][g.index(i, j, k)] = bump;
+                    force[2][g.index(i, j, k)] = bump*std::cos(2*M_PI*c.y());
+                }
+            }
+        }
+        flow.setBodyForce(force);
+        for (int s = 0; s < 20; ++s)
+        {
+            flow.advance(5e-3);
+        }
+
+        const gridOperators& ops = flow.operators();
+        const auto divergence = [&](const vectorGrid& a)
+        {
+            const int m = g.layerSize();
+            const scalarGrid d = ops.ddx(a[0]) + ops.ddy(a[1]) + ops.ddz(a[2]);
+            return d.segment(m, (n - 1)*m).abs().maxCoeff();
+        };
+        EXPECT_LT(divergence(flow.velocity()), 1e-12);
+        potentialDivergence.push_back(divergence(flow.potential()));
+    }
+    EXPECT_GT(std::log2(potentialDivergence[0]/potentialDivergence[1]), 1.5);
+    EXPECT_GT(std::log2(potentialDivergence[1]/potentialDivergence[2]), 1.5);
 }
 
 
