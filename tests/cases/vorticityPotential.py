@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Test: vorticityPotentialFoam restarts exactly and refuses what it cannot
-solve with a message that says why.
+"""Test: vorticityPotentialFoam restarts exactly, runs in parallel as it does
+serially, and refuses what it cannot solve with a message that says why.
 
 The forced shear box of validation/fluidCrossCheck on 12^3 cells:
 
@@ -8,10 +8,13 @@ The forced shear box of validation/fluidCrossCheck on 12^3 cells:
     0 -> 0.01, stops, and is restarted from 0.01; U, vorticity and the
     saved state at 0.02 must be identical (the state is the scheme's own:
     node vorticity and fluxes, and for SBDF2 the last step's as well);
+  - parallel: the same run on 2 processes (decomposePar, mpirun,
+    reconstructPar) must give U at 0.02 equal to the serial one, value for
+    value;
   - bad input: a graded mesh, a wall moving out of its plane, a
     non-Newtonian fluid, a negative step limit, an unknown time scheme,
-    -parallel, and a saved state from another mesh each stop the solver,
-    naming the cause.
+    and a saved state from another mesh each stop the solver, naming the
+    cause.
 """
 
 import filecmp
@@ -23,9 +26,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import (  # noqa: E402
-    check_refused, make_case, run_solver, set_linear_couette)
+    check_refused, make_case, run_parallel, run_solver, set_linear_couette)
 from fiberfoam.foamFields import (  # noqa: E402
-    cell_centres, run, set_entry, set_internal_field)
+    cell_centres, read_internal_field, run, set_entry, set_internal_field)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TEMPLATE = os.path.join(os.environ["FIBERFOAM_DIR"],
@@ -75,6 +78,21 @@ def restart(scheme):
     return ok
 
 
+def parallel():
+    serial = run_solver(prepared("vpSerial"), SOLVER)
+    decomposed = prepared("vpParallel")
+    set_entry(decomposed, "decomposeParDict", "numberOfSubdomains", 2)
+    run_parallel(decomposed, 2, SOLVER)
+    run(decomposed, "reconstructPar", "-latestTime")
+    a, b = (read_internal_field(os.path.join(case, "0.02", "U"))
+            for case in (serial, decomposed))
+    difference = np.abs(a - b).max()
+    ok = difference == 0
+    print(f"parallel: 2 processes against serial, max |dU| = {difference:.3g}"
+          f": {'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def graded(case):
     path = os.path.join(case, "system", "blockMeshDict")
     with open(path) as f:
@@ -86,11 +104,6 @@ def graded(case):
 
 def wall_out_of_plane(case):
     set_entry(case, "0/U", "boundaryField/top/value", "uniform (1 0 0.1)")
-
-
-def decomposed(case):
-    set_entry(case, "decomposeParDict", "numberOfSubdomains", 2)
-    run(case, "decomposePar", "-force")
 
 
 def foreign_state(case):
@@ -116,8 +129,6 @@ CASES = [
      lambda case: set_entry(case, "vorticityPotentialDict", "timeScheme",
                             "CrankNicolson"),
      ["timeScheme CrankNicolson", "RK4", "SBDF2"], None),
-    ("parallel run", decomposed, ["one process", "-parallel"],
-     ["mpirun", "-np", "2", SOLVER, "-parallel"]),
     ("saved state of another mesh", foreign_state,
      ["vorticity has 1100 node values", "1872"], None),
 ]
@@ -126,11 +137,12 @@ CASES = [
 def main():
     schemes = ("RK4", "SBDF2")
     failures = sum(not restart(scheme) for scheme in schemes)
+    failures += not parallel()
     for index, (name, change, words, command) in enumerate(CASES):
         case = prepared(f"vpBadInput{index}")
         change(case)
         failures += not check_refused(name, case, words, SOLVER, command)
-    total = len(CASES) + len(schemes)
+    total = len(CASES) + len(schemes) + 1
     print(f"{total - failures} passed, {failures} failed")
     return 1 if failures else 0
 

@@ -31,13 +31,25 @@ vorticityPotential::vectorGrid Foam::boxFlowMap::toGrid
     const vectorField& f
 ) const
 {
-    vorticityPotential::vectorGrid cells = grid_.cellVectors();
+    // Each processor fills its own cells; the sum over processors, where
+    // every entry has one contribution, is the whole field exactly
+    List<vector> lattice(grid_.nCells(), Zero);
     for (label i = 0; i < grid_.nCells(); ++i)
     {
-        const vector& v = f[box_.ownerCell(i)];
+        if (box_.ownerProc(i) == Pstream::myProcNo())
+        {
+            lattice[i] = f[box_.ownerCell(i)];
+        }
+    }
+    Pstream::listCombineGather(lattice, plusEqOp<vector>());
+    Pstream::listCombineScatter(lattice);
+
+    vorticityPotential::vectorGrid cells = grid_.cellVectors();
+    forAll(lattice, i)
+    {
         for (direction d = 0; d < 3; ++d)
         {
-            cells[d][i] = v[d];
+            cells[d][i] = lattice[i][d];
         }
     }
     return cells;
@@ -52,7 +64,11 @@ void Foam::boxFlowMap::toField
 {
     for (label i = 0; i < grid_.nCells(); ++i)
     {
-        f[box_.ownerCell(i)] = vector(cells[0][i], cells[1][i], cells[2][i]);
+        if (box_.ownerProc(i) == Pstream::myProcNo())
+        {
+            f[box_.ownerCell(i)] =
+                vector(cells[0][i], cells[1][i], cells[2][i]);
+        }
     }
     f.correctBoundaryConditions();
 }
@@ -102,8 +118,12 @@ Eigen::Vector2d Foam::boxFlowMap::wallVelocity
     const label wall
 ) const
 {
+    // The range of U over this wall's faces, on every processor
     const scalar zWall = wall ? box_.zMax() : box_.zMin();
     const fvMesh& mesh = U.mesh();
+    vector lowest(vector::uniform(GREAT));
+    vector highest(vector::uniform(-GREAT));
+    word name;
     forAll(mesh.boundaryMesh(), patchi)
     {
         const polyPatch& pp = mesh.boundaryMesh()[patchi];
@@ -115,26 +135,34 @@ Eigen::Vector2d Foam::boxFlowMap::wallVelocity
         {
             continue;
         }
-
-        const vectorField& Uw = U.boundaryField()[patchi];
-        const vector U0 = Uw[0];
-        const scalar scale = max(mag(U0), SMALL);
-        if (max(mag(Uw - U0)) > 1e-10*scale || mag(U0.z()) > 1e-10*scale)
-        {
-            FatalErrorInFunction
-                << "the wall patch " << pp.name() << " of U moves with "
-                << min(Uw) << " ... " << max(Uw) << ": the vorticity-"
-                << "vector-potential solver needs walls moving uniformly"
-                << " in their plane (a uniform value with zero z-component)"
-                << exit(FatalError);
-        }
-        return Eigen::Vector2d(U0.x(), U0.y());
+        lowest = min(lowest, min(U.boundaryField()[patchi]));
+        highest = max(highest, max(U.boundaryField()[patchi]));
+        name = pp.name();
     }
+    reduce(lowest, minOp<vector>());
+    reduce(highest, maxOp<vector>());
 
-    FatalErrorInFunction
-        << "no patch of type wall at z = " << zWall << ": the shear box's"
-        << " bottom and top are wall patches" << exit(FatalError);
-    return Eigen::Vector2d::Zero();
+    if (lowest.x() > highest.x())
+    {
+        FatalErrorInFunction
+            << "no patch of type wall at z = " << zWall << ": the shear box's"
+            << " bottom and top are wall patches" << exit(FatalError);
+    }
+    const scalar scale = max(mag(highest), SMALL);
+    if
+    (
+        mag(highest - lowest) > 1e-10*scale
+     || max(mag(lowest.z()), mag(highest.z())) > 1e-10*scale
+    )
+    {
+        FatalErrorInFunction
+            << "the wall patch " << name << " (z = " << zWall << ") of U"
+            << " moves with " << lowest << " ... " << highest
+            << ": the vorticity-vector-potential solver needs walls moving"
+            << " uniformly in their plane (a uniform value with zero"
+            << " z-component)" << exit(FatalError);
+    }
+    return Eigen::Vector2d(lowest.x(), lowest.y());
 }
 
 

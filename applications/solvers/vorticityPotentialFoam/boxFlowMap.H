@@ -15,6 +15,12 @@ Description
     velocities read off U's boundary conditions, which must be uniform and
     in the walls' plane.
 
+    In parallel every processor gets the whole lattice field (each fills
+    its own cells, and the sum over processors is exact since each entry
+    has one contribution), so each runs the same grid solution and takes
+    back its own cells: the fluid is solved redundantly, the fiber cloud
+    in parallel, and the result equals the serial one.
+
 SourceFiles
     boxFlowMap.C
 
@@ -49,8 +55,7 @@ public:
 
     // Constructors
 
-        //- The grid of a checked shear box (serial: every lattice cell is
-        //  a cell of this mesh)
+        //- The grid of a checked shear box
         explicit boxFlowMap(const shearBox& box);
 
 

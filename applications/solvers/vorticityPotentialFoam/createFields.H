@@ -1,11 +1,3 @@
-if (Pstream::parRun())
-{
-    FatalErrorInFunction
-        << "vorticityPotentialFoam runs on one process: its FFT Poisson"
-        << " solves span the whole box. Run it without -parallel."
-        << exit(FatalError);
-}
-
 Info<< "Reading field U\n" << endl;
 volVectorField U
 (

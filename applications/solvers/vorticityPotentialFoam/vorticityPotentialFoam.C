@@ -31,8 +31,13 @@ Description
     maxDiffusionNumber; defaults 0.5, 0.5). U and vorticity are written on
     the cells (node values averaged in z).
 
+    In parallel every processor solves the whole grid from the gathered
+    cell fields and keeps its own cells (boxFlowMap): the fluid is solved
+    redundantly, the fiber cloud in parallel, and U equals the serial U.
+
 Usage
     blockMesh && vorticityPotentialFoam
+    decomposePar && mpirun -np N vorticityPotentialFoam -parallel
 
 \*---------------------------------------------------------------------------*/
 
