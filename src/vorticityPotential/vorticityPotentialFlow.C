@@ -134,7 +134,7 @@ vorticityPotential::flowState vorticityPotential::vorticityPotentialFlow::rate
     setWallVorticity(potential, s.vorticity);
     velocity = velocityOf(potential);
 
-    flowState r{explicitTerms(s.vorticity, velocity), forceColumn_};
+    flowState r{convection(s.vorticity, velocity), Eigen::Vector2d::Zero()};
     for (int d = 0; d < 3; ++d)
     {
         r.vorticity[d] += nu_*operators_.laplacian(s.vorticity[d]);
@@ -146,7 +146,7 @@ vorticityPotential::flowState vorticityPotential::vorticityPotentialFlow::rate
     {
         return w.segment(top, m).mean() - w.head(m).mean();
     };
-    r.flux += Eigen::Vector2d
+    r.flux = Eigen::Vector2d
     (
         nu_*wallJump(s.vorticity[1]),
        -nu_*wallJump(s.vorticity[0])
@@ -156,19 +156,31 @@ vorticityPotential::flowState vorticityPotential::vorticityPotentialFlow::rate
 }
 
 
+vorticityPotential::flowState
+vorticityPotential::vorticityPotentialFlow::withForce(flowState r) const
+{
+    for (int d = 0; d < 3; ++d)
+    {
+        r.vorticity[d] += forceCurl_[d];
+    }
+    r.flux += forceColumn_;
+    return r;
+}
+
+
 vorticityPotential::vectorGrid
-vorticityPotential::vorticityPotentialFlow::explicitTerms
+vorticityPotential::vorticityPotentialFlow::convection
 (
     const vectorGrid& vorticity,
     const vectorGrid& velocity
 ) const
 {
-    vectorGrid e = operators_.curl(cross(vorticity, velocity));
-    for (int d = 0; d < 3; ++d)
+    vectorGrid c = operators_.curl(cross(vorticity, velocity));
+    for (scalarGrid& ci : c)
     {
-        e[d] = forceCurl_[d] - e[d];
+        ci = -ci;
     }
-    return e;
+    return c;
 }
 
 
@@ -223,13 +235,6 @@ void vorticityPotential::vorticityPotentialFlow::setBodyForce
     forceCurl_ = operators_.cellCurl(cellForce);
     forceColumn_ =
         grid_.L().z()*Eigen::Vector2d(cellForce[0].mean(), cellForce[1].mean());
-
-    // RK4's rate of the current state includes the force; SBDF2 takes it
-    // at the next step
-    if (scheme_ == timeScheme::RK4)
-    {
-        update();
-    }
 }
 
 
@@ -306,13 +311,13 @@ void vorticityPotential::vorticityPotentialFlow::advanceRK4(const double dt)
 {
     vectorGrid potential, velocity;
 
-    const flowState& k1 = rate_;
+    const flowState k1 = withForce(rate_);
     flowState s = combine(state_, 0.5*dt, k1);
-    const flowState k2 = rate(s, potential, velocity);
+    const flowState k2 = withForce(rate(s, potential, velocity));
     s = combine(state_, 0.5*dt, k2);
-    const flowState k3 = rate(s, potential, velocity);
+    const flowState k3 = withForce(rate(s, potential, velocity));
     s = combine(state_, dt, k3);
-    const flowState k4 = rate(s, potential, velocity);
+    const flowState k4 = withForce(rate(s, potential, velocity));
 
     state_ = combine(state_, dt/6, k1);
     state_ = combine(state_, dt/3, k2);
@@ -330,8 +335,11 @@ void vorticityPotential::vorticityPotentialFlow::advanceSBDF2(const double dt)
         history_.step > 0 && std::abs(history_.step - dt) < 1e-12*dt;
     const double gamma0 = second ? 1.5 : 1;
     const flowState& previous = history_.state;
-    const vectorGrid current =
-        explicitTerms(state_.vorticity, velocity_);
+    vectorGrid current = convection(state_.vorticity, velocity_);
+    for (int d = 0; d < 3; ++d)
+    {
+        current[d] += forceCurl_[d];
+    }
 
     vectorGrid r;
     for (int d = 0; d < 3; ++d)

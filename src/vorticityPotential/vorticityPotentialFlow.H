@@ -110,7 +110,9 @@ class vorticityPotentialFlow
         flowState state_;
         stepHistory history_;
 
-        //- Derived from the state: potential, velocity, rate of change
+        //- Derived from the state: potential, velocity, and the rate of
+        //  change but for the body force (which may change without the
+        //  state)
         vectorGrid potential_;
         vectorGrid velocity_;
         flowState rate_;
@@ -135,15 +137,18 @@ class vorticityPotentialFlow
         //- Velocity on the nodes: curl of the potential, walls' own values
         vectorGrid velocityOf(const vectorGrid& potential) const;
 
-        //- Convection and forcing, -curl(w x u) + curl(f), interior nodes
-        vectorGrid explicitTerms
+        //- Convection, -curl(w x u), interior nodes
+        vectorGrid convection
         (
             const vectorGrid& vorticity,
             const vectorGrid& velocity
         ) const;
 
-        //- Time derivative of a state, whose wall vorticity it sets; also
-        //  returns the state's potential and velocity
+        //- A rate with the body force's terms added
+        flowState withForce(flowState r) const;
+
+        //- Time derivative of a state but for the body force, setting the
+        //  state's wall vorticity; also returns its potential and velocity
         flowState rate
         (
             flowState& s,

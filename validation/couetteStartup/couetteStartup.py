@@ -28,6 +28,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.convergence import observed_orders  # noqa: E402
 from fiberfoam.couette import startup_velocity  # noqa: E402
 from fiberfoam.cases import make_case, run_solver  # noqa: E402
 from fiberfoam.foamFields import (  # noqa: E402
@@ -70,12 +71,6 @@ def max_error(profiles):
     """Largest |u - u_exact|/U over all cells and sampled times."""
     return max(np.abs(u - startup_velocity(z, float(t), 1, 1, 1)).max()
                for t, (z, u) in profiles.items())
-
-
-def observed_order(errors, ratio=2.0):
-    """Orders from successive errors of a sequence refined by ratio."""
-    return [np.log(e0 / e1) / np.log(ratio)
-            for e0, e1 in zip(errors, errors[1:])]
 
 
 def plot(profiles, path):
@@ -132,7 +127,7 @@ def main():
         fine_runs[solver] = [run_case(f"mesh{n}", n, args.fineDeltaT, solver)
                              for n in args.meshes]
         space = [max_error(profiles) for profiles in fine_runs[solver]]
-        space_order[solver] = observed_order(space)
+        space_order[solver] = observed_orders(space, args.meshes)
         for n, e, p in zip(args.meshes, space,
                            [None] + space_order[solver]):
             print(f"{n:6d} {e:14.4e} {'' if p is None else f'{p:8.3f}'}")
@@ -150,8 +145,8 @@ def main():
             time_errors.append(max(
                 np.abs(profiles[t][1] - reference[t][1]).max()
                 for t in SAMPLE_TIMES))
-        time_order[label] = observed_order(time_errors,
-                                           args.steps[0] / args.steps[1])
+        time_order[label] = observed_orders(
+            time_errors, [1 / dt for dt in args.steps])
         for dt, e, p in zip(args.steps, time_errors,
                             [None] + time_order[label]):
             print(f"{dt:10.3g} {e:14.4e} "

@@ -44,6 +44,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import (  # noqa: E402
     make_case, run_solver, set_linear_couette)
+from fiberfoam.convergence import observed_orders  # noqa: E402
 from fiberfoam.foamFields import (  # noqa: E402
     cell_centres, read_internal_field, set_internal_field)
 from fiberfoam.verdict import Verdict  # noqa: E402
@@ -146,11 +147,6 @@ def difference_norms(velocities, mask=None):
     return np.sqrt((d**2).mean()), d.max()
 
 
-def observed_order(errors, meshes):
-    return [np.log(e0 / e1) / np.log(n1 / n0)
-            for e0, e1, n0, n1 in zip(errors, errors[1:], meshes, meshes[1:])]
-
-
 def column(centres, point, axis):
     """Cells on the grid line along axis nearest to point, sorted."""
     other = [d for d in range(3) if d != axis]
@@ -230,8 +226,8 @@ def main():
         print(f"{n:6d} {1 / n / args.sigma:8.3f} "
               f"{np.linalg.norm(disturbance, axis=1).max():20.4f} "
               f"{e2:11.3e} {emax:11.3e}")
-    l2_order = observed_order(l2, args.meshes)
-    max_order = observed_order(peak, args.meshes)
+    l2_order = observed_orders(l2, args.meshes)
+    max_order = observed_orders(peak, args.meshes)
     print("observed order of the difference: L2 "
           + ", ".join(f"{p:.2f}" for p in l2_order) + "; max "
           + ", ".join(f"{p:.2f}" for p in max_order))
@@ -265,7 +261,7 @@ def main():
         step_errors.append(np.linalg.norm(
             v[SOLVERS[1]] - runs[coarse][1][SOLVERS[1]], axis=1).max())
         print(f"{dt:8g} {step_errors[-1]:12.3e}")
-    step_order = observed_order(step_errors[2::-1], [1, 2, 4])
+    step_order = observed_orders(step_errors[2::-1], [1, 2, 4])
     print("order over the three smallest steps: "
           + ", ".join(f"{p:.2f}" for p in step_order))
 

@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.convergence import observed_orders  # noqa: E402
 from fiberfoam.jeffery import (  # noqa: E402
     cox_aspect_ratio, flow_gradient_angle, jeffery_angle, jeffery_period,
     measured_period, read_history)
@@ -89,8 +90,7 @@ def main():
     for dt in args.steps:
         _, _, T, TJ = run_fiber(f"dt{dt:g}", 10, "oneWay", dt, cells=4)
         errors.append(abs(T / TJ - 1))
-    orders = [np.log(e0 / e1) / np.log(args.steps[0] / args.steps[1])
-              for e0, e1 in zip(errors, errors[1:])]
+    orders = observed_orders(errors, [1 / dt for dt in args.steps])
     for dt, e, p in zip(args.steps, errors, [None] + orders):
         print(f"{dt:8g} {e:12.3e} {'' if p is None else f'{p:7.2f}'}")
     print(f"observed order of the period error: {orders[-1]:.2f}")

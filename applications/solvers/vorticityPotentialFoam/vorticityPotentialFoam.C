@@ -160,13 +160,9 @@ int main(int argc, char *argv[])
         Info<< "none at rest" << nl << endl;
     }
 
-    const auto writeFields = [&]()
-    {
-        const auto& ops = flow.operators();
-        boxMap.toField(ops.nodesToCells(flow.velocity()), U);
-        boxMap.toField(ops.nodesToCells(flow.vorticity()), vorticity);
-    };
-    writeFields();
+    // U every step (the fibers sample it), the rest when written
+    const vorticityPotential::gridOperators& ops = flow.operators();
+    boxMap.toField(ops.nodesToCells(flow.velocity()), U);
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -210,9 +206,10 @@ int main(int argc, char *argv[])
             << flow.wallShearRate(0).x() << ", top "
             << flow.wallShearRate(1).x() << endl;
 
-        writeFields();
+        boxMap.toField(ops.nodesToCells(flow.velocity()), U);
         if (runTime.writeTime())
         {
+            boxMap.toField(ops.nodesToCells(flow.vorticity()), vorticity);
             writeFlowState(flow, flowState);
         }
         runTime.write();
