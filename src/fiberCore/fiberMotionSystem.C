@@ -84,7 +84,11 @@ void fiberCore::fiberMotionSystem::addLinearTorque
 }
 
 
-void fiberCore::fiberMotionSystem::solve(vector3& v, vector3& omega) const
+Eigen::Matrix<double, 6, Eigen::Dynamic>
+fiberCore::fiberMotionSystem::solveFor
+(
+    const Eigen::Matrix<double, 6, Eigen::Dynamic>& rhs
+) const
 {
     // Forces and torques differ by a length squared in scale: equilibrate
     // with the diagonal before judging singularity
@@ -109,10 +113,38 @@ void fiberCore::fiberMotionSystem::solve(vector3& v, vector3& omega) const
     {
         throw std::runtime_error("fiber motion system is singular");
     }
-    const Eigen::Matrix<double, 6, 1> x =
-        scale.asDiagonal()*lu.solve(scale.asDiagonal()*b_);
+    return scale.asDiagonal()*lu.solve(scale.asDiagonal()*rhs);
+}
+
+
+void fiberCore::fiberMotionSystem::solve(vector3& v, vector3& omega) const
+{
+    const Eigen::Matrix<double, 6, 1> x = solveFor(b_);
     v = x.head<3>();
     omega = x.tail<3>();
+}
+
+
+fiberCore::tensor3 fiberCore::fiberMotionSystem::heldDrag
+(
+    const tensor3& drag
+) const
+{
+    // A uniform change du of the fluid velocity adds drag*du to the force
+    // rows; the fiber answers with dv = (A^-1)_vv drag du
+    Eigen::Matrix<double, 6, Eigen::Dynamic> rhs(6, 3);
+    rhs.topRows<3>() = drag;
+    rhs.bottomRows<3>().setZero();
+    const tensor3 dvdu = solveFor(rhs).topRows<3>();
+    return drag*(tensor3::Identity() - dvdu);
+}
+
+
+double fiberCore::largestSymmetricEigenvalue(const tensor3& T)
+{
+    Eigen::SelfAdjointEigenSolver<tensor3> solver;
+    solver.computeDirect(0.5*(T + T.transpose()), Eigen::EigenvaluesOnly);
+    return solver.eigenvalues().maxCoeff();
 }
 
 

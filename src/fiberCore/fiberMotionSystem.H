@@ -18,7 +18,9 @@ Description
     Idot0 = (I_par - I_perp)(zdot z + z zdot), zdot = omega0 x z0, is the
     rate of the inertia tensor at the old orientation. Forces enter either
     explicitly or as linear laws F = F0 - K_v v - K_w omega, whose
-    resistance moves to the left-hand side.
+    resistance moves to the left-hand side. heldDrag() gives how much of a
+    drag law's change with the fluid velocity the solved fiber passes on:
+    the stiffness of its exchange with the fluid.
 
 SourceFiles
     fiberMotionSystem.C
@@ -40,6 +42,16 @@ class fiberMotionSystem
         //- Unknowns (v, omega)
         Eigen::Matrix<double, 6, 6> A_;
         Eigen::Matrix<double, 6, 1> b_;
+
+
+    // Private member functions
+
+        //- Solve A x = rhs for each column of rhs, equilibrated by the
+        //  diagonal; throws std::runtime_error if singular
+        Eigen::Matrix<double, 6, Eigen::Dynamic> solveFor
+        (
+            const Eigen::Matrix<double, 6, Eigen::Dynamic>& rhs
+        ) const;
 
 
 public:
@@ -85,7 +97,19 @@ public:
         //- Solve for (v, omega); throws std::runtime_error if singular
         //  (no inertia and no resistance)
         void solve(vector3& v, vector3& omega) const;
+
+        //- The part of a drag law F = drag (u - v) that the fiber does not
+        //  follow: dF/du = drag (I - dv/du) with the fiber's response dv/du
+        //  to a uniform change du of the fluid velocity, every law of the
+        //  system included. Zero for a free inertia-free fiber (it moves
+        //  with the fluid), drag for a held one, and
+        //  drag m/dt/(drag + m/dt) for a free sphere with inertia
+        tensor3 heldDrag(const tensor3& drag) const;
 };
+
+
+//- Largest eigenvalue of the symmetric part of T
+double largestSymmetricEigenvalue(const tensor3& T);
 
 
 //- Axis z rotated by the angle |omega| dt about omega: exact rotation,

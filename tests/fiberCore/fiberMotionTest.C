@@ -281,3 +281,86 @@ TEST(fiberMotion, singularSystemIsRefused)
     vector3 v, omega;
     EXPECT_THROW(system.solve(v, omega), std::runtime_error);
 }
+
+// The held drag (the exchange stiffness the two-way coupling takes
+// implicitly) against its three limits, and against a finite difference
+// of the solved drag force in the fluid velocity
+TEST(fiberMotion, heldDragLimits)
+{
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const spheroidDrag drag(shape, eta);
+    const vector3 z(vector3(1, 2, 3).normalized());
+    const tensor3 R = drag.translation(z);
+    const double dt = 1e-6;
+    const vector3 v0(1e-4, 0, 0), omega0(0, 1, 0);
+    localFlow flow(simpleShear());
+    flow.u = vector3(1e-3, -2e-3, 5e-4);
+
+    auto solvedSystem = [&](bool inertia, double held)
+    {
+        fiberMotionSystem system;
+        if (inertia)
+        {
+            system.addInertia(shape, z, v0, omega0, dt);
+        }
+        drag.addTo(system, z, flow);
+        system.addLinearForce
+        (
+            held*tensor3::Identity(), tensor3::Zero(), vector3::Zero()
+        );
+        return system;
+    };
+
+    // Free and inertia-free: it moves with the fluid and holds nothing
+    const tensor3 free = solvedSystem(false, 0).heldDrag(R);
+    EXPECT_LT(free.norm(), 1e-12*R.norm());
+
+    // Held by a resistance far above its drag: it holds the whole drag
+    const tensor3 held = solvedSystem(false, 1e6*R.norm()).heldDrag(R);
+    EXPECT_LT((held - R).norm(), 1e-5*R.norm());
+
+    // Free with inertia: along each principal direction of the drag,
+    // r m/dt/(r + m/dt)
+    const double mdt = shape.mass()/dt;
+    const tensor3 inertial = solvedSystem(true, 0).heldDrag(R);
+    Eigen::SelfAdjointEigenSolver<tensor3> principal(R);
+    for (int k = 0; k < 3; ++k)
+    {
+        const vector3 e = principal.eigenvectors().col(k);
+        const double r = principal.eigenvalues()(k);
+        EXPECT_NEAR(e.dot(inertial*e), r*mdt/(r + mdt), 1e-9*r);
+    }
+    EXPECT_NEAR
+    (
+        largestSymmetricEigenvalue(inertial),
+        principal.eigenvalues().maxCoeff()*mdt
+       /(principal.eigenvalues().maxCoeff() + mdt),
+        1e-9*R.norm()
+    );
+
+    // The solved drag force's change with the fluid velocity
+    const fiberMotionSystem system = solvedSystem(true, 0.7*R.norm());
+    const tensor3 K = system.heldDrag(R);
+    const double du = 1e-7;
+    for (int k = 0; k < 3; ++k)
+    {
+        auto solvedDrag = [&](double shift)
+        {
+            localFlow shifted(flow);
+            shifted.u(k) += shift;
+            fiberMotionSystem s;
+            s.addInertia(shape, z, v0, omega0, dt);
+            drag.addTo(s, z, shifted);
+            s.addLinearForce
+            (
+                0.7*R.norm()*tensor3::Identity(), tensor3::Zero(),
+                vector3::Zero()
+            );
+            vector3 v, omega;
+            s.solve(v, omega);
+            return drag.force(z, shifted, v);
+        };
+        const vector3 dF = (solvedDrag(du) - solvedDrag(-du))/(2*du);
+        EXPECT_LT((dF - K.col(k)).norm(), 1e-6*R.norm());
+    }
+}

@@ -5,7 +5,7 @@ tmp<fvVectorMatrix> tUEqn
     fvm::ddt(U) + fvm::div(phi, U)
   + turbulence->divDevReff(U)
  ==
-    fibers.momentumSource()
+    fibers.SU(U)
   + bodyForce
   + fvOptions(U)
 );

@@ -114,6 +114,8 @@ int main(int argc, char *argv[])
             }
         }
 
+        fibers.reportHeldDrag(U);
+
         writeOldTimes(U);
         writeOldTimes(phi);
         runTime.write();

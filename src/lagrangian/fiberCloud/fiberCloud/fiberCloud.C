@@ -14,6 +14,7 @@ License
 #include "clockValue.H"
 #include "eigenConversion.H"
 #include "wallPolyPatch.H"
+#include "fvmSup.H"
 
 #include <stdexcept>
 
@@ -271,6 +272,7 @@ void Foam::fiberCloud::evolveFiber
     const fiberCore::vector3 Fbody(bodyForce_->force(shape));
 
     fiberCore::vector3 v, omega;
+    fiberCore::fiberMotionSystem solved;
     auto solveWithLawsAt = [&](const fiberCore::vector3& zLaw)
     {
         // Friction times scale; returns the largest friction over its
@@ -287,6 +289,7 @@ void Foam::fiberCloud::evolveFiber
             magnetic_->addTo(p, zLaw, system);
             system.addForce(Fbody);
             system.solve(v, omega);
+            solved = system;
             return contact_->frictionRatio(v, omega);
         };
 
@@ -319,8 +322,16 @@ void Foam::fiberCloud::evolveFiber
     fiberCore::vector3 Fh, Th;
     hydrodynamics_->forceAndTorque(shape, zLaw, flow, v, omega, Fh, Th);
     const vector centre(p.position());
+    const scalar heldDrag = max
+    (
+        fiberCore::largestSymmetricEigenvalue
+        (
+            solved.heldDrag(hydrodynamics_->translationalDrag(shape, zLaw))
+        ),
+        0
+    );
     coupling_->deposit(centre, toFoam(zLaw), p.diameter(),
-        weight*toFoam(Fh), weight*toFoam(Th));
+        weight*toFoam(Fh), weight*toFoam(Th), weight*heldDrag);
     forceOnFibers_ += weight*toFoam(Fh);
     torqueOnFibers_ += weight*((centre ^ toFoam(Fh)) + toFoam(Th));
 
@@ -540,7 +551,32 @@ void Foam::fiberCloud::evolve()
         << double(start.elapsed()) << " s" << nl
         << "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "
         << torqueOnFibers_ << "; to fluid " << coupling_->forceToFluid()
-        << " " << coupling_->torqueToFluid() << endl;
+        << " " << coupling_->torqueToFluid() << "; held drag rate K dt up to "
+        << gMax(coupling_->dragRate().field())*dt << endl;
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix> Foam::fiberCloud::SU
+(
+    const volVectorField& U
+) const
+{
+    const volScalarField::Internal& K = coupling_->dragRate();
+    return
+        fvm::Su(momentumSource() + K*U.oldTime().internalField(), U)
+      - fvm::Sp(K, U);
+}
+
+
+void Foam::fiberCloud::reportHeldDrag(const volVectorField& U) const
+{
+    const scalarField& K = coupling_->dragRate().field();
+    const vector F = rho_*gSum
+    (
+        mesh_.V()*K*(U.oldTime().primitiveField() - U.primitiveField())
+    );
+    Info<< "fiberCloud: implicit held-drag force on the fluid " << F
+        << " N (beyond the fibers' reaction; zero in steady flow)" << endl;
 }
 
 

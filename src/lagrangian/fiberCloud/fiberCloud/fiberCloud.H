@@ -19,7 +19,9 @@ Description
        midpoint: solved again with the laws half a step on);
     4. keeps both fiber ends off the walls (a geometric constraint);
     5. gives the hydrodynamic force and torque back to the fluid through
-       the selected coupling;
+       the selected coupling, with the drag the fiber does not follow
+       (held by a wall, a contact or its inertia) for the fluid to take
+       implicitly (SU());
     6. tracks the centres through the mesh (cyclic and processor faces are
        OpenFOAM's own).
 
@@ -40,6 +42,7 @@ SourceFiles
 #include "fiberParticle.H"
 #include "IOdictionary.H"
 #include "volFields.H"
+#include "fvMatrices.H"
 #include "Enum.H"
 #include "shearBox.H"
 #include "hydrodynamicModel.H"
@@ -212,11 +215,21 @@ public:
             //- Advance the fibers by one fluid time step
             void evolve();
 
-            //- Kinematic momentum source for the fluid [m/s^2]
+            //- Kinematic momentum source for the fluid [m/s^2], explicit
             const volVectorField::Internal& momentumSource() const
             {
                 return coupling_->momentumSource();
             }
+
+            //- The fibers' momentum source for U's equation, linearly
+            //  implicit: momentumSource() + K (U_old - U) with the held
+            //  drag rate K of the coupling
+            tmp<fvVectorMatrix> SU(const volVectorField& U) const;
+
+            //- Log the force the implicit part K (U_old - U) gave the fluid
+            //  in this step, once U is solved: the momentum it adds beyond
+            //  the fibers' reaction
+            void reportHeldDrag(const volVectorField& U) const;
 
 
         // I-O

@@ -14,6 +14,15 @@ Description
     reversed, as a kinematic momentum source (force over density and cell
     volume) for the momentum equation.
 
+    The exchange is linearly implicit in the fluid velocity: each fiber
+    also reports its held drag (fiberCore::fiberMotionSystem::heldDrag, the
+    part of its drag law it does not follow), spread over its centre's
+    cells as a drag rate K [1/s]; the fluid then takes the source
+    S + K (U_old - U), U at the new time. The added term vanishes in steady
+    flow and keeps a fiber held by a wall, a contact or its inertia from
+    overdriving the cells it samples (the explicit exchange diverges once
+    K dt exceeds about one).
+
     \verbatim
         coupling
         {
@@ -81,17 +90,25 @@ public:
 
     // Member Functions
 
+        //- IOobject of a coupling field on the cells (not read or written)
+        static IOobject cellFieldIO(const fvMesh& mesh, const word& name)
+        {
+            return IOobject(name, mesh.time().timeName(), mesh);
+        }
+
         //- Start a time step with nothing deposited
         virtual void clear() = 0;
 
-        //- Give the fluid -F and -T of a fiber (centre, axis, diameter)
+        //- Give the fluid -F and -T of a fiber (centre, axis, diameter),
+        //  with the fiber's held drag [kg/s]
         virtual void deposit
         (
             const vector& centre,
             const vector& axis,
             const scalar diameter,
             const vector& F,
-            const vector& T
+            const vector& T,
+            const scalar heldDrag
         ) = 0;
 
         //- Complete the time step's deposition (parallel exchange)
@@ -99,6 +116,9 @@ public:
 
         //- Kinematic momentum source for the fluid [m/s^2]
         virtual const volVectorField::Internal& momentumSource() const = 0;
+
+        //- Drag rate K [1/s] of the fibers on the fluid, taken implicitly
+        virtual const volScalarField::Internal& dragRate() const = 0;
 
         //- Totals given to the fluid this step, on all processors: force,
         //  and torque about the origin (unwrapped across cyclic faces)

@@ -34,14 +34,15 @@ Foam::couplingModels::oneWayCoupling::oneWayCoupling
     couplingModel(dict, cloud),
     source_
     (
-        IOobject
-        (
-            "fiberMomentumSource",
-            cloud.mesh().time().timeName(),
-            cloud.mesh()
-        ),
+        cellFieldIO(cloud.mesh(), "fiberMomentumSource"),
         cloud.mesh(),
         dimensionedVector(dimAcceleration, Zero)
+    ),
+    dragRate_
+    (
+        cellFieldIO(cloud.mesh(), "fiberDragRate"),
+        cloud.mesh(),
+        dimensionedScalar(inv(dimTime), Zero)
     )
 {}
 

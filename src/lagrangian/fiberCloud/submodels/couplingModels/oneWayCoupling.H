@@ -39,8 +39,9 @@ class oneWayCoupling
 {
     // Private Data
 
-        //- Zero source
+        //- Zero source and drag rate
         volVectorField::Internal source_;
+        volScalarField::Internal dragRate_;
 
 
 public:
@@ -65,7 +66,8 @@ public:
             const vector&,
             const scalar,
             const vector&,
-            const vector&
+            const vector&,
+            const scalar
         )
         {}
 
@@ -75,6 +77,11 @@ public:
         virtual const volVectorField::Internal& momentumSource() const
         {
             return source_;
+        }
+
+        virtual const volScalarField::Internal& dragRate() const
+        {
+            return dragRate_;
         }
 
         virtual vector forceToFluid() const

@@ -26,12 +26,55 @@ namespace couplingModels
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Send each processor its entries and add those received to field
+template<class Type>
+void exchangeRemote
+(
+    Foam::List<Foam::DynamicList<Foam::Tuple2<Foam::label, Type>>>& remote,
+    Foam::Field<Type>& field
+)
+{
+    using namespace Foam;
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(remote, proci)
+    {
+        if (proci != Pstream::myProcNo())
+        {
+            UOPstream toProc(proci, buffers);
+            toProc << remote[proci];
+        }
+    }
+    buffers.finishedSends();
+    forAll(remote, proci)
+    {
+        if (proci != Pstream::myProcNo())
+        {
+            UIPstream fromProc(proci, buffers);
+            List<Tuple2<label, Type>> received(fromProc);
+            for (const Tuple2<label, Type>& entry : received)
+            {
+                field[entry.first()] += entry.second();
+            }
+        }
+    }
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 void Foam::couplingModels::twoWayCoupling::addPointForce
 (
     const vector& p,
-    const vector& f
+    const vector& f,
+    const scalar heldDrag
 )
 {
     const shearBox& box = cloud_.box();
@@ -39,9 +82,11 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
     {
         const label index = box.index(c.ijk);
         const vector fc(c.weight*f);
+        const scalar kc(c.weight*heldDrag);
         if (box.ownerProc(index) == Pstream::myProcNo())
         {
             source_[box.ownerCell(index)] += fc;
+            dragRate_[box.ownerCell(index)] += kc;
         }
         else
         {
@@ -49,6 +94,13 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
             (
                 Tuple2<label, vector>(box.ownerCell(index), fc)
             );
+            if (heldDrag > 0)
+            {
+                remoteDrag_[box.ownerProc(index)].append
+                (
+                    Tuple2<label, scalar>(box.ownerCell(index), kc)
+                );
+            }
         }
         torque_ += toFoam(c.centre) ^ fc;
     }
@@ -67,16 +119,18 @@ Foam::couplingModels::twoWayCoupling::twoWayCoupling
     kernel_(cloud.box().kernel()),
     source_
     (
-        IOobject
-        (
-            "fiberMomentumSource",
-            cloud.mesh().time().timeName(),
-            cloud.mesh()
-        ),
+        cellFieldIO(cloud.mesh(), "fiberMomentumSource"),
         cloud.mesh(),
         dimensionedVector(dimAcceleration, Zero)
     ),
+    dragRate_
+    (
+        cellFieldIO(cloud.mesh(), "fiberDragRate"),
+        cloud.mesh(),
+        dimensionedScalar(inv(dimTime), Zero)
+    ),
     remote_(Pstream::nProcs()),
+    remoteDrag_(Pstream::nProcs()),
     force_(Zero),
     torque_(Zero)
 {}
@@ -87,7 +141,12 @@ Foam::couplingModels::twoWayCoupling::twoWayCoupling
 void Foam::couplingModels::twoWayCoupling::clear()
 {
     source_.field() = Zero;
+    dragRate_.field() = Zero;
     for (auto& list : remote_)
+    {
+        list.clear();
+    }
+    for (auto& list : remoteDrag_)
     {
         list.clear();
     }
@@ -102,10 +161,11 @@ void Foam::couplingModels::twoWayCoupling::deposit
     const vector& axis,
     const scalar diameter,
     const vector& F,
-    const vector& T
+    const vector& T,
+    const scalar heldDrag
 )
 {
-    addPointForce(centre, -F);
+    addPointForce(centre, -F, heldDrag);
 
     for
     (
@@ -113,7 +173,7 @@ void Foam::couplingModels::twoWayCoupling::deposit
       : fiberCore::torquePair(-toEigen(T), toEigen(axis), diameter)
     )
     {
-        addPointForce(centre + toFoam(pf.offset), toFoam(pf.force));
+        addPointForce(centre + toFoam(pf.offset), toFoam(pf.force), 0);
     }
 }
 
@@ -122,28 +182,8 @@ void Foam::couplingModels::twoWayCoupling::finish()
 {
     if (Pstream::parRun())
     {
-        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-        forAll(remote_, proci)
-        {
-            if (proci != Pstream::myProcNo())
-            {
-                UOPstream toProc(proci, buffers);
-                toProc << remote_[proci];
-            }
-        }
-        buffers.finishedSends();
-        forAll(remote_, proci)
-        {
-            if (proci != Pstream::myProcNo())
-            {
-                UIPstream fromProc(proci, buffers);
-                List<Tuple2<label, vector>> received(fromProc);
-                for (const Tuple2<label, vector>& entry : received)
-                {
-                    source_[entry.first()] += entry.second();
-                }
-            }
-        }
+        exchangeRemote(remote_, source_.field());
+        exchangeRemote(remoteDrag_, dragRate_.field());
     }
 
     // The force as the fluid has it (the field's integral); the torque from
@@ -153,6 +193,7 @@ void Foam::couplingModels::twoWayCoupling::finish()
 
     const scalarField& V = cloud_.mesh().V();
     source_.field() /= cloud_.fluidDensity()*V;
+    dragRate_.field() /= cloud_.fluidDensity()*V;
 }
 
 

@@ -53,8 +53,13 @@ class twoWayCoupling
         //- Accumulated force per cell, then the kinematic source
         volVectorField::Internal source_;
 
-        //- Forces for cells of other processors: (local cell there, force)
+        //- Accumulated held drag per cell, then the drag rate
+        volScalarField::Internal dragRate_;
+
+        //- Forces and held drags for cells of other processors: (local
+        //  cell there, value)
         List<DynamicList<Tuple2<label, vector>>> remote_;
+        List<DynamicList<Tuple2<label, scalar>>> remoteDrag_;
 
         //- Totals given to the fluid: force, torque about the origin
         vector force_;
@@ -63,8 +68,13 @@ class twoWayCoupling
 
     // Private Member Functions
 
-        //- Spread a point force over the cells
-        void addPointForce(const vector& p, const vector& f);
+        //- Spread a point force, and a held drag, over the cells
+        void addPointForce
+        (
+            const vector& p,
+            const vector& f,
+            const scalar heldDrag
+        );
 
 
 public:
@@ -88,7 +98,8 @@ public:
             const vector& axis,
             const scalar diameter,
             const vector& F,
-            const vector& T
+            const vector& T,
+            const scalar heldDrag
         );
 
         virtual void finish();
@@ -96,6 +107,11 @@ public:
         virtual const volVectorField::Internal& momentumSource() const
         {
             return source_;
+        }
+
+        virtual const volScalarField::Internal& dragRate() const
+        {
+            return dragRate_;
         }
 
         virtual vector forceToFluid() const

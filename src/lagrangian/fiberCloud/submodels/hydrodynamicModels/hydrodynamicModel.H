@@ -95,6 +95,14 @@ public:
             fiberCore::fiberMotionSystem& system
         ) const = 0;
 
+        //- Translational resistance: the force's change with the fluid
+        //  velocity at the centre (zero without hydrodynamics)
+        virtual fiberCore::tensor3 translationalDrag
+        (
+            const fiberCore::fiberShape& shape,
+            const fiberCore::vector3& axis
+        ) const = 0;
+
         //- Force and torque on the fiber at the solved velocities
         virtual void forceAndTorque
         (

@@ -64,6 +64,15 @@ public:
         ) const
         {}
 
+        virtual fiberCore::tensor3 translationalDrag
+        (
+            const fiberCore::fiberShape&,
+            const fiberCore::vector3&
+        ) const
+        {
+            return fiberCore::tensor3::Zero();
+        }
+
         virtual void forceAndTorque
         (
             const fiberCore::fiberShape&,

@@ -55,6 +55,18 @@ void Foam::hydrodynamicModels::spheroidHydrodynamics::addTo
 }
 
 
+fiberCore::tensor3
+Foam::hydrodynamicModels::spheroidHydrodynamics::translationalDrag
+(
+    const fiberCore::fiberShape& shape,
+    const fiberCore::vector3& axis
+) const
+{
+    return fiberCore::spheroidDrag(shape, cloud_.fluidViscosity())
+        .translation(axis);
+}
+
+
 void Foam::hydrodynamicModels::spheroidHydrodynamics::forceAndTorque
 (
     const fiberCore::fiberShape& shape,

@@ -65,6 +65,12 @@ public:
             fiberCore::fiberMotionSystem& system
         ) const;
 
+        virtual fiberCore::tensor3 translationalDrag
+        (
+            const fiberCore::fiberShape& shape,
+            const fiberCore::vector3& axis
+        ) const;
+
         virtual void forceAndTorque
         (
             const fiberCore::fiberShape& shape,
