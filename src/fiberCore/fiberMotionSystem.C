@@ -140,6 +140,16 @@ fiberCore::tensor3 fiberCore::fiberMotionSystem::heldDrag
 }
 
 
+fiberCore::tensor3 fiberCore::crossMatrix(const vector3& a)
+{
+    tensor3 A;
+    A << 0, -a.z(), a.y(),
+         a.z(), 0, -a.x(),
+         -a.y(), a.x(), 0;
+    return A;
+}
+
+
 double fiberCore::largestSymmetricEigenvalue(const tensor3& T)
 {
     Eigen::SelfAdjointEigenSolver<tensor3> solver;

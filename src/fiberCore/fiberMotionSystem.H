@@ -35,6 +35,22 @@ SourceFiles
 namespace fiberCore
 {
 
+//- How the axis at which a law is evaluated moves with the unknown
+//  angular velocity omega, to first order:
+//      z(omega) = zLaw + lever (omega - omegaRef) x z0
+//  (lever 0: the law is explicit in the axis)
+struct axisLinearisation
+{
+    vector3 z0;
+    double lever;
+    vector3 omegaRef;
+};
+
+
+//- The matrix [a]x with [a]x b = a x b
+tensor3 crossMatrix(const vector3& a);
+
+
 class fiberMotionSystem
 {
     // Private data

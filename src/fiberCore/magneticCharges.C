@@ -154,4 +154,45 @@ Eigen::Vector3d fiberCore::magneticCharges::fieldTorque
 }
 
 
+Eigen::Matrix3d fiberCore::magneticCharges::fieldTorqueGradient
+(
+    const Eigen::Vector3d& z,
+    const double l,
+    const double D,
+    const double M,
+    const double H0,
+    const Eigen::Vector3d& eH
+)
+{
+    // T = c (z.e)(z x e): dT = c [(z x e) e^T - (z.e) [e]x] dz
+    const double c = mu0*M*0.25*M_PI*D*D*l*H0;
+    return c*(z.cross(eH)*eH.transpose() - z.dot(eH)*crossMatrix(eH));
+}
+
+
+void fiberCore::magneticCharges::addFieldTorque
+(
+    fiberMotionSystem& system,
+    const Eigen::Vector3d& zLaw,
+    const axisLinearisation& axis,
+    const double l,
+    const double D,
+    const double M,
+    const double H0,
+    const Eigen::Vector3d& eH
+)
+{
+    // dz = lever (omega - omegaRef) x z0 = -lever [z0]x (omega - omegaRef):
+    // T = T(zLaw) - Kw (omega - omegaRef), Kw = lever dT/dz [z0]x
+    const Eigen::Matrix3d Kw = axis.lever
+       *fieldTorqueGradient(zLaw, l, D, M, H0, eH)*crossMatrix(axis.z0);
+    system.addLinearTorque
+    (
+        Eigen::Matrix3d::Zero(),
+        Kw,
+        fieldTorque(zLaw, l, D, M, H0, eH) + Kw*axis.omegaRef
+    );
+}
+
+
 // ************************************************************************* //

@@ -38,6 +38,8 @@ SourceFiles
 #ifndef fiberCore_magneticCharges_H
 #define fiberCore_magneticCharges_H
 
+#include "fiberMotionSystem.H"
+
 #include <Eigen/Dense>
 
 #include <array>
@@ -117,6 +119,32 @@ struct magneticCharges
     static Eigen::Vector3d fieldTorque
     (
         const Eigen::Vector3d& z,
+        double l,
+        double D,
+        double M,
+        double H0,
+        const Eigen::Vector3d& eH
+    );
+
+    //- Its gradient in the axis, dT/dz (z unconstrained)
+    static Eigen::Matrix3d fieldTorqueGradient
+    (
+        const Eigen::Vector3d& z,
+        double l,
+        double D,
+        double M,
+        double H0,
+        const Eigen::Vector3d& eH
+    );
+
+    //- Add the field torque at the axis z(omega) of the linearisation
+    //  (fiberMotionSystem.H), linear in omega: the stiff field turns the
+    //  fiber implicitly
+    static void addFieldTorque
+    (
+        fiberMotionSystem& system,
+        const Eigen::Vector3d& zLaw,
+        const axisLinearisation& axis,
         double l,
         double D,
         double M,

@@ -173,7 +173,8 @@ def too_stiff():
                             text=True, timeout=300)
     output = result.stdout + result.stderr
     ok = result.returncode != 0 and "maxSubCycles" in output \
-        and "need a cloud step below" in output
+        and "cloud needs a step below" in output \
+        and "contacts' stiffness" in output
     print(f"too stiff for the step: exit {result.returncode}, message "
           f"names the limit {ok}: {'PASS' if ok else 'FAIL'}")
     return ok

@@ -18,6 +18,14 @@ tan theta* = [K(re^2+1) + sqrt(K^2 (re^2+1)^2 - 4 gammaDot^2 re^2)]/
   Two-way (inertia-free fiber): the locked fiber's torque goes into the
   fluid and disturbs the flow it samples; the error of theta* at K/K_c = 3
   is printed against l/dx on three meshes.
+  A stiff field, K/K_c = 1e4, at K dt from 2.4 to 120 (fluid steps): the
+  field torque is linearised in the fiber's rotation and the cloud
+  sub-steps to K dt_sub <= 2, where the midpoint scheme's relaxation is
+  monotone; the fiber must lock at theta* within 1% and come to rest
+  (|omega| below 1e-3 gamma_dot) at every step size. An explicit field
+  torque froze 29 deg off the field at K dt = 2.4 and spun chaotically
+  above. With maxSubCycles too small for it, the run stops naming the
+  field torque.
 
 Writes magneticFiberShear.png and ends with the verdict line.
 """
@@ -28,7 +36,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    check_refused, make_case, run_solver)
 from fiberfoam.jeffery import (  # noqa: E402
     cox_aspect_ratio, flow_gradient_angle, measured_period, read_history,
     resistance)
@@ -70,18 +79,30 @@ def theory_angle(t, ratio):
     return np.interp(t, grid, th)
 
 
-def run(name, ratio, coupling="oneWay", cells=8, end=12.0, inertia="true"):
+def locked_angle(ratio):
+    re, A, B, K, _, _ = model(ratio)
+    s = re**2 + 1
+    return np.arctan((K * s + np.sqrt(K**2 * s**2 - 4 * GAMMA_DOT**2
+                                      * re**2)) / (2 * GAMMA_DOT * re**2))
+
+
+def run(name, ratio, coupling="oneWay", cells=8, end=12.0, inertia="true",
+        dt=0.005, spin=False):
     _, _, _, _, _, M = model(ratio)
     case = make_case(
         os.path.join(HERE, "case"), os.path.join(HERE, "runs", name),
         [(PROPERTIES, "magnetic/magnetisation/M", M),
          (PROPERTIES, "coupling/type", coupling),
          (PROPERTIES, "particleInertia", inertia),
-         ("controlDict", "endTime", end)]
+         ("controlDict", "endTime", end),
+         ("controlDict", "deltaT", dt),
+         ("controlDict", "writeInterval", end)]
         + [("caseParameters", n, cells) for n in ("nx", "ny", "nz")])
     run_solver(case)
     h = read_history(
         os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
+    if spin:
+        return h["t"], flow_gradient_angle(h), np.abs(h["omega_y"])
     return h["t"], flow_gradient_angle(h)
 
 
@@ -100,10 +121,7 @@ def main():
         curves[ratio] = (t, angle)
         print(f"{ratio:6g} {measured:10.5f} s {T:10.5f} s {error:9.2e}")
     for ratio in (1.5, 3.0):
-        re, A, B, K, _, _ = model(ratio)
-        s = re**2 + 1
-        star = np.arctan((K * s + np.sqrt(K**2 * s**2 - 4 * GAMMA_DOT**2
-                                          * re**2)) / (2 * GAMMA_DOT * re**2))
+        star = locked_angle(ratio)
         t, angle = run(f"K{ratio:g}", ratio, end=6.0)
         line = np.mod(angle[-1], np.pi)
         error = abs(line / star - 1)
@@ -116,15 +134,38 @@ def main():
     print("\ntwo-way coupled, inertia-free, K/K_c = 3: locked angle against"
           " l/dx")
     print(f"{'cells':>6} {'l/dx':>6} {'theta* [deg]':>13} {'error':>9}")
-    re, A, B, K, _, _ = model(3.0)
-    s = re**2 + 1
-    star = np.arctan((K * s + np.sqrt(K**2 * s**2 - 4 * GAMMA_DOT**2
-                                      * re**2)) / (2 * GAMMA_DOT * re**2))
+    star = locked_angle(3.0)
     for cells in (4, 8, 16):
         t, angle = run(f"twoWay{cells}", 3.0, "twoWay", cells, 6.0, "false")
         line = np.mod(angle[-1], np.pi)
         print(f"{cells:6d} {L_FIBER / (1e-3 / cells):6.2f} "
               f"{np.degrees(line):13.4f} {abs(line / star - 1):9.2e}")
+
+    print("\nstiff field, K/K_c = 1e4, one-way: locked angle and spin at the"
+          " end against K dt")
+    print(f"{'K dt':>7} {'theta* [deg]':>13} {'error':>9} "
+          f"{'|omega|/gammaDot':>17}")
+    _, _, _, K, _, _ = model(1e4)
+    star = locked_angle(1e4)
+    stiff_worst, stiff_spin = 0, 0
+    for dt in (1e-4, 4e-4, 5e-3):
+        t, angle, spin = run(f"stiff{dt:g}", 1e4, end=0.1, dt=dt, spin=True)
+        error = abs(np.mod(angle[-1], np.pi) / star - 1)
+        stiff_worst = max(stiff_worst, error)
+        stiff_spin = max(stiff_spin, spin[-1] / GAMMA_DOT)
+        print(f"{K * dt:7.3g} {np.degrees(np.mod(angle[-1], np.pi)):13.4f} "
+              f"{error:9.2e} {spin[-1] / GAMMA_DOT:17.2e}")
+    result.check("stiff field max locked-angle error", stiff_worst, 0.01,
+                 stiff_worst <= 0.01 and stiff_spin < 1e-3)
+    _, _, _, _, _, M = model(1e4)
+    capped = make_case(
+        os.path.join(HERE, "case"), os.path.join(HERE, "runs", "stiffCapped"),
+        [(PROPERTIES, "magnetic/magnetisation/M", M),
+         (PROPERTIES, "maxSubCycles", 10)])
+    stopped = check_refused("stiff field with maxSubCycles 10", capped,
+                            ["field torque", "maxSubCycles", "H0"])
+    result.check("stiff field too few sub-steps stops", int(not stopped), 0,
+                 stopped)
 
     import matplotlib
     matplotlib.use("Agg")

@@ -227,7 +227,9 @@ void Foam::fiberCloud::printScene() const
         << "    n l^3                     " << nl3 << nl
         << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl
         << "    contact: largest stable dt " << contact_->maxDeltaT() << " s"
-        << nl << endl;
+        << nl
+        << "    field torque: largest monotone dt 2/K "
+        << magnetic_->maxDeltaT() << " s" << nl << endl;
 
     auto warnAbove = [](const char* group, scalar value, scalar limit)
     {
@@ -273,7 +275,11 @@ void Foam::fiberCloud::evolveFiber
 
     fiberCore::vector3 v, omega;
     fiberCore::fiberMotionSystem solved;
-    auto solveWithLawsAt = [&](const fiberCore::vector3& zLaw)
+    auto solveWithLawsAt = [&]
+    (
+        const fiberCore::vector3& zLaw,
+        const fiberCore::axisLinearisation& axisMotion
+    )
     {
         // Friction times scale; returns the largest friction over its
         // Coulomb limit mu |F_n| at the solved velocities
@@ -286,7 +292,7 @@ void Foam::fiberCloud::evolveFiber
             }
             hydrodynamics_->addTo(shape, zLaw, flow, system);
             contact_->addTo(p, system, scale);
-            magnetic_->addTo(p, zLaw, system);
+            magnetic_->addTo(p, zLaw, axisMotion, system);
             system.addForce(Fbody);
             system.solve(v, omega);
             solved = system;
@@ -309,12 +315,19 @@ void Foam::fiberCloud::evolveFiber
         frictionRatio_ = max(frictionRatio_, ratio);
     };
 
+    // Euler: the axis-dependent laws at the new axis, linearised about the
+    // old one (first order, L-stable); midpoint: at the axis half a step
+    // on, about the old axis, then again about the axis this predicts
+    // (second order, A-stable)
     fiberCore::vector3 zLaw(z0);
-    solveWithLawsAt(zLaw);
-    if (orientationScheme_ == orientationSchemeType::midpoint)
+    const bool midpoint =
+        orientationScheme_ == orientationSchemeType::midpoint;
+    const scalar lever = midpoint ? 0.5*dt : dt;
+    solveWithLawsAt(zLaw, {z0, lever, fiberCore::vector3::Zero()});
+    if (midpoint)
     {
         zLaw = fiberCore::rotateAxis(z0, omega, 0.5*dt);
-        solveWithLawsAt(zLaw);
+        solveWithLawsAt(zLaw, {z0, lever, omega});
     }
     const vector axis(toFoam(fiberCore::rotateAxis(z0, omega, dt)));
 
@@ -479,18 +492,25 @@ void Foam::fiberCloud::evolve()
     forceOnFibers_ = Zero;
     torqueOnFibers_ = Zero;
 
-    // Sub-steps where the contact stiffness needs a shorter step
+    // Sub-steps where the contact stiffness or the field torque needs a
+    // shorter step
     magnetic_->update();
     contact_->update();
-    const label nSub = label(std::ceil(dt/contact_->maxDeltaT() - SMALL));
+    const scalar contactStep = contact_->maxDeltaT();
+    const scalar fieldStep = magnetic_->maxDeltaT();
+    const label nSub =
+        label(std::ceil(dt/min(contactStep, fieldStep) - SMALL));
     if (nSub > maxSubCycles_)
     {
         FatalErrorInFunction
-            << "the contacts need a cloud step below "
-            << contact_->maxDeltaT() << " s (stiffness F_c/(2 roughness)),"
-            << " i.e. " << nSub << " sub-steps of the fluid step " << dt
-            << " s, more than maxSubCycles " << maxSubCycles_ << ": lower"
-            << " deltaT, raise the roughness or maxSubCycles"
+            << "the cloud needs a step below " << min(contactStep, fieldStep)
+            << " s, i.e. " << nSub << " sub-steps of the fluid step " << dt
+            << " s, more than maxSubCycles " << maxSubCycles_ << ": "
+            << (contactStep < fieldStep
+              ? "the contacts' stiffness F_c/(2 roughness) needs it; lower"
+                " deltaT, raise the roughness or maxSubCycles"
+              : "the field torque's relaxation 2/K needs it; lower deltaT,"
+                " H0 or M, or raise maxSubCycles")
             << exit(FatalError);
     }
     const label subSteps = max(nSub, 1);
@@ -529,7 +549,9 @@ void Foam::fiberCloud::evolve()
     if (subSteps > 1)
     {
         Info<< "fiberCloud: " << subSteps << " sub-steps of " << dtSub
-            << " s for the contacts" << endl;
+            << " s for the "
+            << (contactStep < fieldStep ? "contacts" : "field torque")
+            << endl;
     }
     contact_->report();
     if (contact_->walls())

@@ -10,6 +10,7 @@ License
 #include "magneticChargeModel.H"
 #include "fiberCloud.H"
 #include "eigenConversion.H"
+#include "spheroidDrag.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -310,10 +311,35 @@ void Foam::magneticModels::magneticChargeModel::update()
 }
 
 
+Foam::scalar Foam::magneticModels::magneticChargeModel::maxDeltaT() const
+{
+    if (!fieldTorque_ || M_*H0_ == 0)
+    {
+        return GREAT;
+    }
+    const fiberCore::fiberShape shape
+    (
+        cloud_.fiberLength(), cloud_.fiberDiameter(), cloud_.fiberDensity()
+    );
+    // The field torque's stiffness mu0 M S l H0 over the rotational drag
+    // across the axis
+    const scalar stiffness = fiberCore::magneticCharges::mu0*M_
+       *0.25*M_PI*sqr(shape.diameter())*shape.length()*H0_;
+    const fiberCore::vector3 z(0, 0, 1), across(1, 0, 0);
+    const scalar drag = across.dot
+    (
+        fiberCore::spheroidDrag(shape, cloud_.fluidViscosity())
+       .rotation(z)*across
+    );
+    return 2*drag/stiffness;
+}
+
+
 void Foam::magneticModels::magneticChargeModel::addTo
 (
     const fiberParticle& p,
     const fiberCore::vector3& axis,
+    const fiberCore::axisLinearisation& axisMotion,
     fiberCore::fiberMotionSystem& system
 ) const
 {
@@ -322,12 +348,10 @@ void Foam::magneticModels::magneticChargeModel::addTo
     system.addTorque(toEigen(FT[1]));
     if (fieldTorque_)
     {
-        system.addTorque
+        fiberCore::magneticCharges::addFieldTorque
         (
-            fiberCore::magneticCharges::fieldTorque
-            (
-                axis, p.length(), p.diameter(), M_, H0_, toEigen(direction_)
-            )
+            system, axis, axisMotion, p.length(), p.diameter(), M_, H0_,
+            toEigen(direction_)
         );
     }
 }

@@ -131,12 +131,15 @@ public:
             return M_;
         }
 
+        virtual scalar maxDeltaT() const;
+
         virtual void update();
 
         virtual void addTo
         (
             const fiberParticle& p,
             const fiberCore::vector3& axis,
+            const fiberCore::axisLinearisation& axisMotion,
             fiberCore::fiberMotionSystem& system
         ) const;
 };

@@ -9,8 +9,11 @@ Class
     Foam::magneticModel
 
 Description
-    Run-time selectable magnetic forces and torques on the fibers, explicit
-    in the motion system (they depend on positions and axes only).
+    Run-time selectable magnetic forces and torques on the fibers. The pole
+    forces are explicit in the motion system (they depend on positions and
+    axes only); the uniform field's torque, stiff in strong fields, is
+    linearised in the fiber's angular velocity through the axis it turns
+    (fiberCore::axisLinearisation), so that it acts implicitly.
     update() gathers the step's sources (every fiber's poles and their
     images); addTo() adds one fiber's force and torque.
 
@@ -86,15 +89,22 @@ public:
         //- The fibers' magnetisation [A/m]
         virtual scalar magnetisation() const = 0;
 
+        //- Largest cloud step at which the field torque's relaxation
+        //  K = mu0 M S l H0/(8 pi eta a^3 Y_C) stays monotone in the
+        //  midpoint scheme: 2/K (implicit beyond it, but ringing)
+        virtual scalar maxDeltaT() const = 0;
+
         //- Gather the step's sources
         virtual void update() = 0;
 
         //- Add a fiber's magnetic force and torque; the field torque at
-        //  the axis the laws are evaluated at
+        //  the axis the laws are evaluated at, moving with omega as
+        //  axisMotion says
         virtual void addTo
         (
             const fiberParticle& p,
             const fiberCore::vector3& axis,
+            const fiberCore::axisLinearisation& axisMotion,
             fiberCore::fiberMotionSystem& system
         ) const = 0;
 };

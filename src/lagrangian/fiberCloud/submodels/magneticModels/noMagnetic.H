@@ -54,6 +54,11 @@ public:
             return 0;
         }
 
+        virtual scalar maxDeltaT() const
+        {
+            return GREAT;
+        }
+
         virtual void update()
         {}
 
@@ -61,6 +66,7 @@ public:
         (
             const fiberParticle&,
             const fiberCore::vector3&,
+            const fiberCore::axisLinearisation&,
             fiberCore::fiberMotionSystem&
         ) const
         {}
