@@ -71,12 +71,13 @@ double fiberCore::contactLaws::frictionResistance
     const double mu,
     const double normalForce,
     const double previousSlip,
-    const double slipScale
+    const double slipFloor,
+    const double meanSlip
 )
 {
     const double scale = law == friction::coulomb
-        ? std::max(previousSlip, slipScale)
-        : slipScale;
+        ? std::max(previousSlip, slipFloor)
+        : meanSlip;
     return mu*normalForce/scale;
 }
 

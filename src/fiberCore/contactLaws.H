@@ -22,8 +22,9 @@ Description
     relative to the other's, linear in the current velocities:
         coulomb: -mu |F_n| P dv/max(|slip_0|, slipFloor), with slip_0 the
                  previous step's slip; the solver caps it at mu |F_n|
-        paper:   -mu |F_n| P dv/w*  (exceeds mu |F_n| when the slip
-                 exceeds w*)
+        paper:   -mu |F_n| P dv/w*, w* the mean fiber-fluid slip (floored
+                 by the reference velocity, as in F_c); exceeds mu |F_n|
+                 when the slip exceeds w*
 
     Lubrication along n, F_l = k ddot n (ddot > 0 separating), at gap
     h = max(d, delta), only below the outer gap: the smaller of the
@@ -77,14 +78,16 @@ struct contactLaws
         double magnetisation
     );
 
-    //- Friction resistance k, F_f = -k P dv
+    //- Friction resistance k, F_f = -k P dv: coulomb from the previous
+    //  slip (floored), paper from the mean slip w*
     static double frictionResistance
     (
         friction law,
         double mu,
         double normalForce,
         double previousSlip,
-        double slipScale
+        double slipFloor,
+        double meanSlip
     );
 
     //- Lubrication resistance k, F_l = k ddot n, at gap h (floored at the

@@ -95,7 +95,8 @@ fiberCore::contactRecord addContact
     {
         record.frictionResistance = contactLaws::frictionResistance
         (
-            p.frictionLaw, p.friction, magFn, slip0.norm(), p.slipScale
+            p.frictionLaw, p.friction, magFn, slip0.norm(), p.slipFloor,
+            p.meanSlip
         )*p.frictionScale;
         K += record.frictionResistance*P;
     }

@@ -58,7 +58,13 @@ struct contactParameters
     double forceScale;
     double friction;
     contactLaws::friction frictionLaw;
-    double slipScale;
+
+    //- Floor of the previous slip (coulomb friction)
+    double slipFloor;
+
+    //- Mean fiber-fluid slip w*, floored (F_c and the paper's friction)
+    double meanSlip;
+
     contactLaws::lubrication lubricationLaw;
     double viscosity;
     double outerGap;

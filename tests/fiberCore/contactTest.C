@@ -22,7 +22,7 @@ contactParameters parameters(const double Fc)
 {
     return contactParameters
     {
-        roughness, Fc, 0.3, contactLaws::friction::coulomb, 1e-6,
+        roughness, Fc, 0.3, contactLaws::friction::coulomb, 1e-6, 1e-3,
         contactLaws::lubrication::reynolds, eta, 5e-6
     };
 }
@@ -157,6 +157,39 @@ TEST(fiberContact, frictionOpposesSlidingWithinTheCoulombLimit)
         EXPECT_LT(Ff.dot(i.v), 0) << "speed " << speed;
         EXPECT_LE(Ff.norm(), p.friction*r.normalForce.norm()*(1 + 1e-12))
             << "speed " << speed;
+    }
+}
+
+TEST(fiberContact, paperFrictionIsScaledByTheMeanSlip)
+{
+    // i pressed onto j (gap -delta/2), sliding along x at multiples of the
+    // mean slip w*: F_f = -mu |F_n| (I - nn).dv/w*, whatever the previous
+    // slip and the Coulomb law's floor
+    const bodyState j = fiber(vector3::Zero(), vector3(0, 1, 0));
+    contactParameters p = parameters(1e-6);
+    p.frictionLaw = contactLaws::friction::paper;
+    p.outerGap = 0;
+    const double wStar = 2e-4;
+    p.meanSlip = wStar;
+    for (const double floor : {1e-9, 1e-6})
+    {
+        p.slipFloor = floor;
+        for (const double ratio : {0.1, 1.0, 10.0})
+        {
+            bodyState i =
+                fiber(vector3(0, 0, 1e-5 - 0.5*roughness), vector3(1, 0, 0));
+            i.v = vector3(ratio*wStar, 0, 0);
+            fiberMotionSystem system;
+            const contactRecord r =
+                addFiberContact(system, i, j, vector3(0, 0, -1), p);
+            const double limit = p.friction*r.normalForce.norm();
+            ASSERT_GT(limit, 0);
+            EXPECT_NEAR(r.frictionResistance*wStar/limit, 1, 1e-14);
+            const vector3 Ff = frictionForce(r, i.v, i.omega);
+            EXPECT_NEAR(Ff.x()/limit, -ratio, 1e-14*ratio);
+            EXPECT_NEAR(Ff.y(), 0, 1e-14*limit);
+            EXPECT_NEAR(Ff.z(), 0, 1e-14*limit);
+        }
     }
 }
 

@@ -214,7 +214,8 @@ Foam::contactModels::roughContact::roughContact
                 << " slip in the contact force scale" << exit(FatalIOError);
         }
     }
-    parameters_.slipScale = 1e-3*referenceVelocity_;
+    parameters_.slipFloor = 1e-3*referenceVelocity_;
+    parameters_.meanSlip = referenceVelocity_;
 
     procBoxes_[Pstream::myProcNo()] = boundBox(cloud.mesh().points(), false);
     Pstream::gatherList(procBoxes_);
@@ -247,6 +248,7 @@ Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
 void Foam::contactModels::roughContact::update()
 {
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
+    parameters_.meanSlip = max(cloud_.meanSlip(), referenceVelocity_);
     parameters_.forceScale = forceScaleFactor_
        *fiberCore::contactLaws::forceScale
         (
@@ -254,7 +256,7 @@ void Foam::contactModels::roughContact::update()
             cloud_.fluidDensity(),
             l,
             D,
-            max(cloud_.meanSlip(), referenceVelocity_),
+            parameters_.meanSlip,
             max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
             cloud_.magnetisation()
         );

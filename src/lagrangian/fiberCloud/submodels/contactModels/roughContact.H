@@ -21,7 +21,9 @@ Description
     equals the pull of two touching poles; since the normal law gives F_c/2
     at zero gap, magnetised fibers end to end overlap until the exponential
     branch holds them (0.15-0.7 D seen with the paper's F_c): a factor of 4
-    keeps them within the roughness.
+    keeps them within the roughness. Friction: coulomb normalises the slip
+    by the previous step's, floored at 1e-3 of the reference velocity;
+    paper by w* (-mu |F_n| (I - nn).dv/w*).
 
     Neighbours: a cell list (bins at least l + D + outerGap wide) over the
     local fibers and a halo of the other processors' fibers near this
