@@ -77,14 +77,25 @@ Foam::fiberInjectionModels::randomPlacement::randomPlacement
             << exit(FatalIOError);
     }
 
-    const word axisName(dict.getOrDefault<word>("axis", "isotropic"));
-    if (axisName != "isotropic")
+    // 'isotropic' (the default) or a vector, told apart by their tokens
+    if (dict.found("axis"))
     {
-        axis_ = dict.get<vector>("axis");
-        if (mag(axis_) == 0)
+        const ITstream& is = dict.lookup("axis");
+        const bool isotropic = is.size() == 1 && is[0].isWord()
+            && is[0].wordToken() == "isotropic";
+        const bool isVector = is.size() == 5
+            && is[0] == token::BEGIN_LIST && is[4] == token::END_LIST
+            && is[1].isNumber() && is[2].isNumber() && is[3].isNumber();
+        if (isVector)
+        {
+            axis_ = dict.get<vector>("axis");
+        }
+        if (!isotropic && mag(axis_) == 0)
         {
             FatalIOErrorInFunction(dict)
-                << "axis must be 'isotropic' or a non-zero vector"
+                << "axis " << is.toString().c_str() << " is not one of:"
+                << " isotropic (the default), a non-zero vector such as"
+                << " (1 0 0)"
                 << exit(FatalIOError);
         }
     }
