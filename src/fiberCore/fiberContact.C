@@ -211,7 +211,7 @@ void fiberCore::addWallContacts
                 addContact
                 (
                     system, i, d, vector3(0, 0, side),
-                    s*i.axis + vector3(0, 0, 0.5*(wall - end(2))),
+                    s*i.axis + vector3(0, 0, side*a),
                     vector3::Zero(), lubrication, parameters
                 )
             );

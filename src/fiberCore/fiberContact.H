@@ -22,7 +22,8 @@ Description
     price is an O(dt) error in the pair's momentum), and are implicit in
     i's: F = F_n - K dv with K = k_f (I - nn) + k_l nn, torque r x F.
     A wall is a body at rest whose closest point is the end's foot on the
-    plane; both ends are tested.
+    plane; both ends are tested, each at the point of its cap nearest the
+    wall (lever s z +- a e_z, a = D/2).
 
 SourceFiles
     fiberContact.C

@@ -160,6 +160,58 @@ TEST(fiberContact, frictionOpposesSlidingWithinTheCoulombLimit)
     }
 }
 
+TEST(fiberContact, wallFrictionActsOnTheFiberSurface)
+{
+    // A fiber lying along y on either wall, touching it (gap -delta/2) at
+    // both ends, and rolling along x without slip (v = U e_x, omega = +-U/a
+    // e_y): the contact points lie on its surface, a below (above) the
+    // axis, so friction vanishes and the implicit solve keeps the rolling
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const double a = 0.5e-5, U = 1e-4, zMin = 0, zMax = 1e-3;
+    contactParameters p = parameters(1e-6);
+    p.outerGap = 0;
+    for (const double side : {-1.0, 1.0})
+    {
+        const double wall = side < 0 ? zMin : zMax;
+        bodyState i = fiber
+        (
+            vector3(0, 0, wall - side*(a - 0.5*roughness)), vector3(0, 1, 0)
+        );
+        i.v = vector3(U, 0, 0);
+        i.omega = vector3(0, -side*U/a, 0);
+        fiberMotionSystem system;
+        system.addInertia(shape, i.axis, i.v, i.omega, 1e-5);
+        std::vector<contactRecord> records;
+        addWallContacts(system, i, zMin, zMax, p, records);
+        int touching = 0;
+        for (const contactRecord& r : records)
+        {
+            if (r.normal.z() != side || r.normalForce.norm() == 0)
+            {
+                continue;
+            }
+            ++touching;
+            EXPECT_GT(r.frictionResistance, 0);
+            // The lever's part across the axis: the radius, towards the
+            // wall
+            const vector3 across = r.lever - r.lever.dot(i.axis)*i.axis;
+            EXPECT_NEAR((across - vector3(0, 0, side*a)).norm(), 0,
+                        1e-15*a);
+            EXPECT_NEAR(frictionForce(r, i.v, i.omega).norm(), 0,
+                        1e-12*p.friction*r.normalForce.norm());
+        }
+        EXPECT_EQ(touching, 2) << "wall " << side;
+        vector3 v, omega;
+        system.solve(v, omega);
+        // (round-off grows with the friction resistance over m/dt, 4e4)
+        std::cout << "wall " << side << ": rolling kept to "
+                  << v.x()/U - 1 << ", " << -omega.y()*a/(side*U) - 1
+                  << std::endl;
+        EXPECT_NEAR(v.x()/U, 1, 1e-10) << "wall " << side;
+        EXPECT_NEAR(-omega.y()*a/(side*U), 1, 1e-10) << "wall " << side;
+    }
+}
+
 TEST(fiberContact, paperFrictionIsScaledByTheMeanSlip)
 {
     // i pressed onto j (gap -delta/2), sliding along x at multiples of the
