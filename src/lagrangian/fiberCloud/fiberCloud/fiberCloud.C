@@ -385,8 +385,23 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     box_(mesh_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
     shearRate_(0),
-    meanSlip_(0),
-    meanPerpendicularSlip_(0),
+    state_
+    (
+        IOobject
+        (
+            cloudName + "State",
+            mesh_.time().timeName(),
+            "uniform",
+            mesh_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    meanSlip_(state_.getOrDefault<scalar>("meanSlip", 0)),
+    meanPerpendicularSlip_
+    (
+        state_.getOrDefault<scalar>("meanPerpendicularSlip", 0)
+    ),
     frictionRatio_(0),
     forceOnFibers_(Zero),
     torqueOnFibers_(Zero)
@@ -515,6 +530,8 @@ void Foam::fiberCloud::evolve()
     meanSlip_ = returnReduce(slip, sumOp<scalar>())/max(nSamples, 1);
     meanPerpendicularSlip_ =
         returnReduce(perpendicularSlip, sumOp<scalar>())/max(nSamples, 1);
+    state_.set("meanSlip", meanSlip_);
+    state_.set("meanPerpendicularSlip", meanPerpendicularSlip_);
     if (subSteps > 1)
     {
         Info<< "fiberCloud: " << subSteps << " sub-steps of " << dtSub

@@ -26,7 +26,8 @@ Description
     Settings: constant/fiberCloudProperties (see the tutorials); the fluid's
     nu and rho: constant/transportProperties. The cloud's fields are written
     with every write time (lagrangian/<name>/) and as rods for ParaView
-    (VTK/<name>/).
+    (VTK/<name>/); the mean slips behind the contact force scale, which a
+    restart reads back, in uniform/<name>State.
 
 SourceFiles
     fiberCloud.C
@@ -115,8 +116,12 @@ private:
         //- Shear rate of the walls
         scalar shearRate_;
 
+        //- The cloud's state beyond the fiber fields, written with every
+        //  write time (<time>/uniform/<name>State) for exact restarts
+        IOdictionary state_;
+
         //- Mean fiber-fluid slip |u - v| and its part across the axis, of
-        //  the last step
+        //  the last step (in state_)
         scalar meanSlip_;
         scalar meanPerpendicularSlip_;
 
