@@ -3,10 +3,14 @@
 the fiber and says what is allowed.
 
 Each case changes one thing in tests/cases/fiberBox, runs fiberFoam, and
-requires a non-zero exit and the expected words in its output.
+requires a non-zero exit and the expected words in its output. A fiber
+made invalid in a written cloud (restarted from it) must stop with an
+OpenFOAM fatal error naming the fiber, the time and the quantity, not an
+uncaught exception of the physics kernels.
 """
 
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
@@ -40,6 +44,24 @@ def fibers_file(*fibers):
     return write
 
 
+def restarted_with_diameter(value, index=3):
+    """Run to 0.1 s, give fiber index of the written cloud the diameter
+    value, and restart from there."""
+    def change(case):
+        set_entry(case, "controlDict", "endTime", 0.1)
+        run(case, "fiberFoam")
+        path = os.path.join(case, "0.1/lagrangian/fiberCloud/diameter")
+        with open(path) as f:
+            text = f.read()
+        n, D = re.search(r"^(\d+)\{(.*)\}$", text, re.M).groups()
+        values = [D] * int(n)
+        values[index] = str(value)
+        with open(path, "w") as f:
+            f.write(text.replace(f"{n}{{{D}}}", f"{n}({' '.join(values)})"))
+        set_entry(case, "controlDict", "endTime", 0.2)
+    return change
+
+
 CASES = [
     ("unknown hydrodynamics", setting("hydrodynamics/type", "stokesian"),
      ["stokesian", "spheroid", "none"]),
@@ -71,6 +93,11 @@ CASES = [
      setting("initialFibers", "{ type random; volumeFraction 0.4; "
              "maxAttempts 50; }"),
      ["placed only", "maxAttempts"]),
+    ("restart: a fiber's l/D below 3", restarted_with_diameter(5e-5),
+     ["FOAM FATAL ERROR", "fiber 3 at time 0.105", "l/D >= 3", "l/D = 2"]),
+    ("restart: a fiber's diameter negative", restarted_with_diameter(-1e-5),
+     ["FOAM FATAL ERROR", "fiber 3 at time 0.105", "diameter",
+      "positive"]),
 ]
 
 

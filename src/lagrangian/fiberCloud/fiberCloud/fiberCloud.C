@@ -511,7 +511,19 @@ void Foam::fiberCloud::evolve()
         sampling_->update(U_);
         for (fiberParticle& p : *this)
         {
-            evolveFiber(p, dtSub, 1.0/subSteps, slip, perpendicularSlip);
+            // The kernels' errors (invalid shape, singular system) name
+            // the quantity; the fiber and the time are added here
+            try
+            {
+                evolveFiber(p, dtSub, 1.0/subSteps, slip, perpendicularSlip);
+            }
+            catch (const std::exception& e)
+            {
+                FatalErrorInFunction
+                    << "fiber " << p.id() << " at time "
+                    << mesh_.time().timeName() << ": " << e.what()
+                    << exit(FatalError);
+            }
         }
         fiberParticle::trackingData td(*this);
         Cloud<fiberParticle>::move(*this, td, dtSub);
