@@ -95,7 +95,8 @@ fiberCore::contactRecord addContact
     {
         record.frictionResistance = contactLaws::frictionResistance
         (
-            p.frictionLaw, p.friction, magFn, slip0.norm(), p.slipScale
+            p.frictionLaw, p.friction, magFn, slip0.norm(), p.slipFloor,
+            p.meanSlip
         )*p.frictionScale;
         K += record.frictionResistance*P;
     }
@@ -210,7 +211,7 @@ void fiberCore::addWallContacts
                 addContact
                 (
                     system, i, d, vector3(0, 0, side),
-                    s*i.axis + vector3(0, 0, 0.5*(wall - end(2))),
+                    s*i.axis + vector3(0, 0, side*a),
                     vector3::Zero(), lubrication, parameters
                 )
             );

@@ -409,8 +409,23 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     box_(mesh_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
     shearRate_(0),
-    meanSlip_(0),
-    meanPerpendicularSlip_(0),
+    state_
+    (
+        IOobject
+        (
+            cloudName + "State",
+            mesh_.time().timeName(),
+            "uniform",
+            mesh_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    meanSlip_(state_.getOrDefault<scalar>("meanSlip", 0)),
+    meanPerpendicularSlip_
+    (
+        state_.getOrDefault<scalar>("meanPerpendicularSlip", 0)
+    ),
     frictionRatio_(0),
     forceOnFibers_(Zero),
     torqueOnFibers_(Zero)
@@ -527,7 +542,19 @@ void Foam::fiberCloud::evolve()
         sampling_->update(U_);
         for (fiberParticle& p : *this)
         {
-            evolveFiber(p, dtSub, 1.0/subSteps, slip, perpendicularSlip);
+            // The kernels' errors (invalid shape, singular system) name
+            // the quantity; the fiber and the time are added here
+            try
+            {
+                evolveFiber(p, dtSub, 1.0/subSteps, slip, perpendicularSlip);
+            }
+            catch (const std::exception& e)
+            {
+                FatalErrorInFunction
+                    << "fiber " << p.id() << " at time "
+                    << mesh_.time().timeName() << ": " << e.what()
+                    << exit(FatalError);
+            }
         }
         fiberParticle::trackingData td(*this);
         Cloud<fiberParticle>::move(*this, td, dtSub);
@@ -546,6 +573,8 @@ void Foam::fiberCloud::evolve()
     meanSlip_ = returnReduce(slip, sumOp<scalar>())/max(nSamples, 1);
     meanPerpendicularSlip_ =
         returnReduce(perpendicularSlip, sumOp<scalar>())/max(nSamples, 1);
+    state_.set("meanSlip", meanSlip_);
+    state_.set("meanPerpendicularSlip", meanPerpendicularSlip_);
     if (subSteps > 1)
     {
         Info<< "fiberCloud: " << subSteps << " sub-steps of " << dtSub
