@@ -44,6 +44,19 @@ def fibers_file(*fibers):
     return write
 
 
+def box(**sizes):
+    """Resize the box (caseParameters) and mesh it again."""
+    def change(case):
+        for name, value in sizes.items():
+            set_entry(case, "caseParameters", name, value)
+        run(case, "blockMesh")
+    return change
+
+
+def changes(*steps):
+    return lambda case: [step(case) for step in steps]
+
+
 def restarted_with_diameter(value, index=3):
     """Run to 0.1 s, give fiber index of the written cloud the diameter
     value, and restart from there."""
@@ -93,6 +106,17 @@ CASES = [
      setting("initialFibers", "{ type random; volumeFraction 0.4; "
              "maxAttempts 50; }"),
      ["placed only", "maxAttempts"]),
+    ("fibers longer than the box side",
+     changes(box(Lx=5e-4, Ly=5e-4), setting("fibers/length", 6e-4)),
+     ["length + diameter", "box's side", "enlarge the box"]),
+    ("fibers longer than the gap",
+     changes(box(Lz=3e-4), setting("fibers/length", 3e-4)),
+     ["length + diameter", "gap Lz"]),
+    ("fibers reaching half the box side",
+     changes(setting("fibers/length", 4.95e-4),
+             fibers_file(("5e-4 2e-4 5e-4", "1 0 0"),
+                         ("5e-4 8e-4 5e-4", "1 0 0"))),
+     ["length + diameter", "nearest periodic image"]),
     ("restart: a fiber's l/D below 3", restarted_with_diameter(5e-5),
      ["FOAM FATAL ERROR", "fiber 3 at time 0.105", "l/D >= 3", "l/D = 2"]),
     ("restart: a fiber's diameter negative", restarted_with_diameter(-1e-5),

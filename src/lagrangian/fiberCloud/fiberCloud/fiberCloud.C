@@ -75,6 +75,7 @@ void Foam::fiberCloud::readFluidProperties()
 
 void Foam::fiberCloud::addFibers(const List<fiberPlacement>& placements)
 {
+    checkFitsBox(placements.size());
     fiberPacking packing(box_, length_, diameter_);
     const vector top(box_.origin() + box_.L());
 
@@ -153,6 +154,36 @@ void Foam::fiberCloud::addFibers(const List<fiberPlacement>& placements)
                 )
             );
         }
+    }
+}
+
+
+void Foam::fiberCloud::checkFitsBox(const label n) const
+{
+    const scalar reach = length_ + diameter_;
+    const scalar side = min(box_.L().x(), box_.L().y());
+    auto refuse = [&](const char* what, const scalar limit)
+    {
+        FatalIOErrorInFunction(dict_.subDict("fibers"))
+            << "fibers: length + diameter = " << reach << " m " << what
+            << " (" << limit << " m); shorten the fibers or enlarge the box"
+            << " (Lx, Ly, Lz)" << exit(FatalIOError);
+    };
+    if (reach > side)
+    {
+        refuse("exceeds the box's side min(Lx, Ly): a fiber along it would"
+            " overlap its own periodic image", side);
+    }
+    if (reach > box_.L().z())
+    {
+        refuse("exceeds the gap Lz: a fiber could not turn between the"
+            " walls", box_.L().z());
+    }
+    if (reach >= 0.5*side && (contact_->type() != "none" || n > 1))
+    {
+        refuse("reaches half the box's side min(Lx, Ly)/2: placement and"
+            " contacts see each pair through its nearest periodic image"
+            " only, and a farther image could touch", 0.5*side);
     }
 }
 
@@ -469,6 +500,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     {
         fiberParticle::readFields(*this);
         Info<< "Read " << nFibers() << " fibers" << endl;
+        checkFitsBox(nFibers());
     }
     else
     {

@@ -145,6 +145,10 @@ private:
         //- Read rho and nu of the fluid
         void readFluidProperties();
 
+        //- Refuse n fibers too long for the box: longer than its side or
+        //  gap, or (with contacts or several fibers) half its side
+        void checkFitsBox(const label n) const;
+
         //- Shear rate from the walls' mean velocities
         scalar wallShearRate() const;
 
