@@ -11,15 +11,19 @@ Class
 Description
     Resistance functions of a prolate spheroid of eccentricity e (Kim &
     Karrila): X_A, Y_A (translation), X_C, Y_C (rotation) and Y_H (strain
-    torque), normalised so that X_A, Y_A, X_C, Y_C -> 1 and Y_H -> 0 for a
-    sphere:
+    torque and the stresslet's rotation coupling), X_M, Y_M, Z_M (the
+    stresslet's strain part), normalised so that X_A, Y_A, X_C, Y_C, X_M,
+    Y_M, Z_M -> 1 and Y_H -> 0 for a sphere:
 
         F = 6 pi eta a [X_A zz + Y_A (I - zz)].(u - v)
         T = 8 pi eta a^3 [X_C zz + Y_C (I - zz)].(Omega - omega)
           + 8 pi eta a^3 Y_H z x (E.z)
+        S = (20/3) pi eta a^3 [X_M d0 + Y_M d1 + Z_M d2] : E
+          + 4 pi eta a^3 Y_H [(Delta x z) z + z (Delta x z)]
 
-    The closed forms lose all digits as e -> 0 (their denominators vanish
-    like e^3); below seriesBelow the functions are summed as power series.
+    (see spheroidStresslet). The closed forms lose all digits as e -> 0
+    (their brackets vanish like e^3 or e^5); below seriesBelow the functions
+    are summed as power series.
 
 SourceFiles
     spheroidResistance.C
@@ -39,7 +43,7 @@ class spheroidResistance
         //- Eccentricity sqrt(1 - b^2/a^2)
         double e_;
 
-        double XA_, YA_, XC_, YC_, YH_;
+        double XA_, YA_, XC_, YC_, YH_, XM_, YM_, ZM_;
 
 
 public:
@@ -71,6 +75,12 @@ public:
 
         //- Strain torque
         double YH() const { return YH_; }
+
+        //- Stresslet of the strain: axisymmetric, axial-transverse shear
+        //  and transverse parts
+        double XM() const { return XM_; }
+        double YM() const { return YM_; }
+        double ZM() const { return ZM_; }
 
         //- Jeffery's shape factor Y_H/Y_C = (re^2 - 1)/(re^2 + 1)
         double shapeFactor() const { return YH_/YC_; }
