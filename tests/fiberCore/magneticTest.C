@@ -454,3 +454,58 @@ TEST(magneticCharges, cutoffSumConvergesToTheDirectSum)
     EXPECT_LT(last, 1e-3);
     EXPECT_EQ((force(1e-2) - direct).norm(), 0);
 }
+
+// The field torque's axis gradient against central differences, and the
+// linearised torque it gives the motion system: exact at omega = omegaRef,
+// and the torque at the moved axis to second order in the turn
+TEST(magneticCharges, fieldTorqueLinearisation)
+{
+    const double l = 1e-4, D = 1e-5, M = 3e4, H0 = 1e3;
+    const Vector3d eH(Vector3d(0.2, -0.3, 1).normalized());
+    const Vector3d z(Vector3d(1, 0.4, 0.3).normalized());
+    const Eigen::Matrix3d J =
+        magneticCharges::fieldTorqueGradient(z, l, D, M, H0, eH);
+    const double h = 1e-7;
+    for (int k = 0; k < 3; ++k)
+    {
+        Vector3d dz(Vector3d::Zero());
+        dz(k) = h;
+        const Vector3d dT =
+        (
+            magneticCharges::fieldTorque(z + dz, l, D, M, H0, eH)
+          - magneticCharges::fieldTorque(z - dz, l, D, M, H0, eH)
+        )/(2*h);
+        EXPECT_LT((dT - J.col(k)).norm(), 1e-7*J.norm());
+    }
+
+    // With a rotational resistance r the solved omega satisfies
+    // r (omega - omegaTry) = T(zLaw) - Kw (omega - omegaRef): the torque at
+    // the axis turned by lever (omega - omegaRef), to second order
+    const double r = J.norm();
+    const Vector3d omegaRef(0.3, -1, 2), omegaTry(1, 2, -1);
+    const double lever = 1e-3;
+    fiberMotionSystem system;
+    system.addLinearForce
+    (
+        Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Zero(),
+        Vector3d::Zero()
+    );
+    system.addLinearTorque
+    (
+        Eigen::Matrix3d::Zero(), r*Eigen::Matrix3d::Identity(), r*omegaTry
+    );
+    magneticCharges::addFieldTorque
+    (
+        system, z, {z, lever, omegaRef}, l, D, M, H0, eH
+    );
+    Vector3d v, omega;
+    system.solve(v, omega);
+    const Vector3d turn = lever*(omega - omegaRef);
+    const Vector3d T = magneticCharges::fieldTorque
+    (
+        z + turn.cross(z), l, D, M, H0, eH
+    );
+    const double residual = (r*(omega - omegaTry) - T).norm();
+    EXPECT_LT(residual, 2*turn.squaredNorm()*J.norm());
+    EXPECT_GT(residual, 0.01*turn.squaredNorm()*J.norm());
+}
