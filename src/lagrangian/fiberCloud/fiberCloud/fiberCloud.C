@@ -219,6 +219,18 @@ Foam::scalar Foam::fiberCloud::wallShearRate() const
 
 void Foam::fiberCloud::printScene() const
 {
+    auto printStepLimit = [](const char* limit, const scalar dt)
+    {
+        Info<< "    " << limit;
+        if (dt < GREAT)
+        {
+            Info<< dt << " s" << nl;
+        }
+        else
+        {
+            Info<< "none" << nl;
+        }
+    };
     const scalar gammaDot = shearRate_;
 
     const fiberCore::fiberShape shape(length_, diameter_, density_);
@@ -256,11 +268,13 @@ void Foam::fiberCloud::printScene() const
         << "    l/dx (smallest cell)      " << length_/cell << nl
         << "    volume fraction           " << phi << nl
         << "    n l^3                     " << nl3 << nl
-        << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl
-        << "    contact: largest stable dt " << contact_->maxDeltaT() << " s"
-        << nl
-        << "    field torque: largest monotone dt 2/K "
-        << magnetic_->maxDeltaT() << " s" << nl << endl;
+        << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl;
+    printStepLimit("contact: largest stable dt ", contact_->maxDeltaT());
+    printStepLimit
+    (
+        "field torque: largest monotone dt 2/K ", magnetic_->maxDeltaT()
+    );
+    Info<< endl;
 
     auto warnAbove = [](const char* group, scalar value, scalar limit)
     {

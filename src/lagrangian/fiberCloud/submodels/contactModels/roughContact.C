@@ -215,7 +215,7 @@ Foam::contactModels::roughContact::roughContact
         }
     }
     parameters_.slipFloor = 1e-3*referenceVelocity_;
-    parameters_.meanSlip = referenceVelocity_;
+    setForceScale();
 
     procBoxes_[Pstream::myProcNo()] = boundBox(cloud.mesh().points(), false);
     Pstream::gatherList(procBoxes_);
@@ -245,21 +245,27 @@ Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
 }
 
 
-void Foam::contactModels::roughContact::update()
+void Foam::contactModels::roughContact::setForceScale()
 {
-    const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     parameters_.meanSlip = max(cloud_.meanSlip(), referenceVelocity_);
     parameters_.forceScale = forceScaleFactor_
        *fiberCore::contactLaws::forceScale
         (
             cloud_.fluidViscosity(),
             cloud_.fluidDensity(),
-            l,
-            D,
+            cloud_.fiberLength(),
+            cloud_.fiberDiameter(),
             parameters_.meanSlip,
             max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
             cloud_.magnetisation()
         );
+}
+
+
+void Foam::contactModels::roughContact::update()
+{
+    const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
+    setForceScale();
 
     states_.clear();
     ids_.clear();

@@ -114,6 +114,10 @@ class roughContact
 
     // Private Member Functions
 
+        //- F_c and w* from the cloud's last mean slip, floored by the
+        //  reference velocity
+        void setForceScale();
+
         static fiberCore::bodyState state(const fiberParticle& p);
 
         //- Add the other processors' fibers that can touch local ones
