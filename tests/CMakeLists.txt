@@ -72,7 +72,7 @@ set_tests_properties(tutorial.forcedBox PROPERTIES LABELS tutorial TIMEOUT 900)
 # OpenFOAM-level tests (tests/cases): each script runs a solver on a case
 # (tests/cases/fiberBox for the fiber cloud) and asserts physics, exact
 # agreement or a refusal with its reason
-foreach(test parallel restart couplingBalance heldFibers badInput
+foreach(test parallel restart continuation couplingBalance heldFibers badInput
         randomPlacement contacts magneticChains vorticityPotential)
     add_test(NAME case.${test}
              COMMAND ${FIBERFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cases/${test}.py)

@@ -186,6 +186,62 @@ Foam::scalar Foam::fiberCloud::wallShearRate() const
 }
 
 
+void Foam::fiberCloud::readWrittenFibers()
+{
+    const word& timeName = mesh_.time().timeName();
+    if (!state_.found("nFibers"))
+    {
+        FatalErrorInFunction
+            << "time " << timeName << " was written by a run, but "
+            << state_.objectPath().c_str() << " does not record how many"
+            << " fibers it wrote (nFibers): the time was not written"
+            << " completely (the run stopped while writing?). Restart from"
+            << " an earlier written time, or, if "
+            << (timeName/cloud::prefix/name()).c_str() << " is complete,"
+            << " add 'nFibers <its number>;' to that file" << exit(FatalError);
+    }
+    const label written = state_.get<label>("nFibers");
+
+    const label nRead = nFibers();
+    if (nRead != written)
+    {
+        // What each processor found
+        const fileName dir
+        (
+            (
+                Pstream::parRun()
+              ? fileName("processor" + Foam::name(Pstream::myProcNo()))
+              : fileName()
+            )/timeName/cloud::prefix/name()
+        );
+        const fileName path(mesh_.time().globalPath()/dir);
+        stringList found(Pstream::nProcs());
+        found[Pstream::myProcNo()] =
+            dir + ": " + Foam::name(size()) + " fibers read"
+          + (isFile(path/"coordinates") ? "" : ", no coordinates");
+        Pstream::gatherList(found);
+        Pstream::scatterList(found);
+
+        FatalErrorInFunction
+            << "time " << timeName << ": " << state_.objectPath().c_str()
+            << " records " << written << " fibers written, but " << nRead
+            << " were read:";
+        for (const string& line : found)
+        {
+            FatalError<< nl << "    " << line.c_str();
+        }
+        FatalError
+            << nl << "Restore the missing files (decomposePar -time "
+            << timeName << " or reconstructPar -time " << timeName
+            << " write them again from a complete copy), or restart from an"
+            << " earlier written time" << exit(FatalError);
+    }
+
+    fiberParticle::readFields(*this);
+    Info<< "Read " << nRead << " fibers" << endl;
+}
+
+
 void Foam::fiberCloud::printScene() const
 {
     const scalar gammaDot = shearRate_;
@@ -459,16 +515,17 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
             << " a fiber's motion is undetermined" << exit(FatalIOError);
     }
 
-    // A written cloud is read; otherwise the initial fibers are placed
-    const bool written = returnReduce
-    (
-        isFile(mesh_.time().timePath()/cloud::prefix/name()/"positions"),
-        orOp<bool>()
-    );
-    if (written)
+    // A time a run wrote (its state records the fiber count) is read whole;
+    // at the start of the case, fibers given there are read, otherwise the
+    // initial fibers are placed
+    if (state_.found("nFibers") || mesh_.time().startTimeIndex() > 0)
+    {
+        readWrittenFibers();
+    }
+    else if (nFibers())
     {
         fiberParticle::readFields(*this);
-        Info<< "Read " << nFibers() << " fibers" << endl;
+        Info<< "Read " << nFibers() << " fibers given at the start" << endl;
     }
     else
     {
@@ -479,6 +536,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         );
         Info<< "Placed " << nFibers() << " fibers" << endl;
     }
+    state_.set("nFibers", nFibers());
 
     if (dict_.found("history"))
     {
@@ -595,6 +653,7 @@ void Foam::fiberCloud::evolve()
     }
 
     const label N = nFibers();
+    state_.set("nFibers", N);
     reduce(sumSpeed, sumOp<scalar>());
     reduce(maxSpin, maxOp<scalar>());
     Info<< "fiberCloud: " << N << " fibers, mean |U| "

@@ -28,8 +28,14 @@ Description
     Settings: constant/fiberCloudProperties (see the tutorials); the fluid's
     nu and rho: constant/transportProperties. The cloud's fields are written
     with every write time (lagrangian/<name>/) and as rods for ParaView
-    (VTK/<name>/); the mean slips behind the contact force scale, which a
-    restart reads back, in uniform/<name>State.
+    (VTK/<name>/); the fiber count and the mean slips behind the contact
+    force scale, which a restart reads back, in uniform/<name>State.
+
+    Fibers are placed (initialFibers) only where the case starts: at a time
+    no run wrote, without fibers given there. A time a run wrote (serial,
+    or decomposed or reconstructed by decomposePar and reconstructPar,
+    which carry the fields) is read, and a read that does not restore every
+    fiber and field it wrote stops, naming what is missing.
 
 SourceFiles
     fiberCloud.C
@@ -120,7 +126,8 @@ private:
         scalar shearRate_;
 
         //- The cloud's state beyond the fiber fields, written with every
-        //  write time (<time>/uniform/<name>State) for exact restarts
+        //  write time (<time>/uniform/<name>State) for exact restarts: the
+        //  fiber count (nFibers) a restart must read, the mean slips
         IOdictionary state_;
 
         //- Mean fiber-fluid slip |u - v| and its part across the axis, of
@@ -151,6 +158,10 @@ private:
         //- Check the placements and make the fibers each processor owns
         void addFibers(const List<fiberPlacement>& placements);
 
+        //- Read the fibers of a time a run wrote: all of them, as many as
+        //  its state records, or stop naming what is missing
+        void readWrittenFibers();
+
         //- Print the scene's dimensionless groups, warn when outside the
         //  validated range
         void printScene() const;
@@ -172,8 +183,8 @@ public:
 
     // Constructors
 
-        //- Construct for the fluid velocity U; reads the cloud if written,
-        //  otherwise places the initial fibers
+        //- Construct for the fluid velocity U; reads the cloud of a written
+        //  time, places the initial fibers at the start of the case
         fiberCloud(const word& cloudName, const volVectorField& U);
 
         //- No copy construct

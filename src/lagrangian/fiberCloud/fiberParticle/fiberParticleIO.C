@@ -62,6 +62,36 @@ void Foam::fiberParticle::readFields(Cloud<fiberParticle>& c)
 {
     const bool valid = c.size();
 
+    // Fibers read from the positions need every field of theirs
+    if (valid)
+    {
+        string missing;
+        for
+        (
+            const word& field
+          : wordList
+            ({"origId", "axis", "U", "omega", "length", "diameter", "fiberId"})
+        )
+        {
+            if (!isFile(c.fieldIOobject(field, IOobject::NO_READ).objectPath()))
+            {
+                missing += " " + field;
+            }
+        }
+        if (missing.size())
+        {
+            FatalErrorInFunction
+                << "the cloud " << c.name() << " at time "
+                << c.time().timeName() << " holds " << c.size()
+                << " fibers (read from "
+                << (c.time().timePath()/cloud::prefix/c.name()).c_str()
+                << ") but not their fields" << missing.c_str() << ": restore"
+                << " them (decomposePar and reconstructPar carry them with"
+                << " the positions) or restart from an earlier written time"
+                << exit(FatalError);
+        }
+    }
+
     particle::readFields(c);
 
     IOField<vector> axis(c.fieldIOobject("axis", IOobject::MUST_READ), valid);
