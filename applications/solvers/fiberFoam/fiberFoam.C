@@ -39,6 +39,7 @@ Usage
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "fiberCloud.H"
+#include "processorFvPatch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,6 +53,38 @@ void writeOldTimes(FieldType& field)
     {
         level = &level->oldTime();
         level->writeOpt() = IOobject::AUTO_WRITE;
+    }
+}
+
+
+//- Give the processor faces of a field and of its old-time levels their
+//  neighbours' values, as a parallel run keeps them: decomposePar gives
+//  the faces that were cyclic faces their own cells' values, which the first
+//  step would use in a run continued in parallel from a serial time
+template<class FieldType>
+void evaluateProcessorPatches(FieldType& field)
+{
+    typename FieldType::Boundary& bf = field.boundaryFieldRef();
+    const label nRequests = UPstream::nRequests();
+    forAll(bf, patchi)
+    {
+        if (isA<processorFvPatch>(bf[patchi].patch()))
+        {
+            bf[patchi].initEvaluate(UPstream::commsTypes::nonBlocking);
+        }
+    }
+    UPstream::waitRequests(nRequests);
+    forAll(bf, patchi)
+    {
+        if (isA<processorFvPatch>(bf[patchi].patch()))
+        {
+            bf[patchi].evaluate(UPstream::commsTypes::nonBlocking);
+        }
+    }
+
+    if (field.nOldTimes())
+    {
+        evaluateProcessorPatches(field.oldTime());
     }
 }
 
@@ -76,6 +109,10 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "initContinuityErrs.H"
     #include "createFields.H"
+
+    evaluateProcessorPatches(U);
+    evaluateProcessorPatches(p);
+
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
