@@ -28,7 +28,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_solver, set_linear_couette)
 from fiberfoam.foamFields import read_internal_field  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -86,8 +87,31 @@ def scene(name, box, number, steps):
     return ok
 
 
+def fluid_alone(steps=400):
+    """The same box with no fibers at diffusion number 155 (three PISO
+    correctors): Couette flow must stay exact, no wall-normal velocity."""
+    box, wall_speed = 6.8e-4, 3.0 * 6.8e-4
+    case = make_case(
+        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs",
+                                                     "heldFluidAlone"),
+        [("caseParameters", n, box) for n in ("Lx", "Ly", "Lz")]
+        + [("caseParameters", "Uwall", wall_speed),
+           (PROPERTIES, "initialFibers", "{ type none; }"),
+           ("controlDict", "endTime", 0.005 * steps),
+           ("controlDict", "writeInterval", 0.005 * steps)])
+    set_linear_couette(case)
+    run_solver(case)
+    U = read_internal_field(os.path.join(case, f"{0.005 * steps:g}", "U"))
+    normal = np.abs(U[:, 2]).max() / wall_speed
+    ok = normal < 1e-10
+    print(f"fluid alone: {steps} steps, largest wall-normal velocity "
+          f"{normal:.2e} of the wall speed (tolerance 1e-10): "
+          f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
-    results = [scene("heldAtWalls", 6.8e-4, 200, 150),
+    results = [fluid_alone(), scene("heldAtWalls", 6.8e-4, 200, 150),
                scene("heldDensePack", 3e-4, 344, 50)]
     print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
     return 0 if all(results) else 1

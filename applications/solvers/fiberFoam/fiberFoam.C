@@ -89,6 +89,42 @@ void evaluateProcessorPatches(FieldType& field)
 }
 
 
+//- Stop when PISO has too few pressure correctors for the step: with two,
+//  a mode of the cell velocities that carries no face flux grows from
+//  round-off once the viscous diffusion number nu dt/dx^2 is large (the
+//  shear box with no fibers, 1000 steps: none at 32, 43 and 50; it
+//  diverged at 64 and 155 and grew at 87; three correctors held it at 155
+//  over 2000 steps and at 620)
+void checkPisoCorrectors
+(
+    const fvMesh& mesh,
+    const pimpleControl& pimple,
+    const singlePhaseTransportModel& transport
+)
+{
+    const scalar maxDiffusionNumber = 55;
+    if (pimple.nCorrPISO() >= 3)
+    {
+        return;
+    }
+    const scalar dx = Foam::cbrt(gMin(mesh.V()));
+    const scalar nu = gMax(transport.nu()().primitiveField());
+    const scalar dt = mesh.time().deltaTValue();
+    const scalar diffusionNumber = nu*dt/sqr(dx);
+    if (diffusionNumber > maxDiffusionNumber)
+    {
+        FatalErrorInFunction
+            << "the viscous diffusion number nu dt/dx^2 = " << diffusionNumber
+            << " exceeds " << maxDiffusionNumber << " with PIMPLE nCorrectors "
+            << pimple.nCorrPISO() << ": with fewer than three pressure"
+            << " correctors a zero-flux mode of the cell velocities grows"
+            << " from round-off there. Set nCorrectors 3 in system/fvSolution"
+            << " PIMPLE, or lower deltaT to "
+            << maxDiffusionNumber*sqr(dx)/nu << " s" << exit(FatalError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -127,6 +163,7 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
+        checkPisoCorrectors(mesh, pimple, laminarTransport);
 
         ++runTime;
 
