@@ -53,6 +53,22 @@ def box(**sizes):
     return change
 
 
+def maxwell_fluid(case):
+    """An upper-convected Maxwell fluid (laminarModel Maxwell, its stress
+    field sigma given)."""
+    with open(os.path.join(case, "constant/turbulenceProperties"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
+                "object turbulenceProperties; }\nsimulationType laminar;\n"
+                "laminar { laminarModel Maxwell; MaxwellCoeffs { nuM 1e-4; "
+                "lambda 0.1; } }\n")
+    with open(os.path.join(case, "0/sigma"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class "
+                "volSymmTensorField; object sigma; }\ndimensions [0 2 -2 0 0 "
+                "0 0];\ninternalField uniform (0 0 0 0 0 0);\nboundaryField\n"
+                "{ bottom { type zeroGradient; } top { type zeroGradient; } "
+                "\".*\" { type cyclic; } }\n")
+
+
 def changes(*steps):
     return lambda case: [step(case) for step in steps]
 
@@ -121,6 +137,14 @@ CASES = [
      changes(setting("deltaT", 0.025, "system/controlDict"),
              setting("PIMPLE/nCorrectors", 2, "system/fvSolution")),
      ["nu dt/dx^2 = 160", "nCorrectors 3", "lower deltaT"]),
+    ("a non-Newtonian fluid", maxwell_fluid,
+     ["Maxwell", "Newtonian", "laminarModel Stokes"]),
+    ("a generalised-Newtonian transport model",
+     changes(setting("transportModel", "CrossPowerLaw",
+                     "constant/transportProperties"),
+             setting("CrossPowerLawCoeffs", "{ nu0 1e-3; nuInf 1e-4; "
+                     "m 1; n 0.5; }", "constant/transportProperties")),
+     ["transportModel CrossPowerLaw", "transportModel Newtonian"]),
     ("restart: a fiber's l/D below 3", restarted_with_diameter(5e-5),
      ["FOAM FATAL ERROR", "fiber 3 at time 0.105", "l/D >= 3", "l/D = 2"]),
     ("restart: a fiber's diameter negative", restarted_with_diameter(-1e-5),

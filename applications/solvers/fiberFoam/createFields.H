@@ -40,6 +40,17 @@ autoPtr<incompressible::turbulenceModel> turbulence
     incompressible::turbulenceModel::New(U, phi, laminarTransport)
 );
 
+// The fibers' drag, contacts and coupling take one Newtonian viscosity: a
+// stress model of the fluid's own (Maxwell, turbulence) would go unseen
+if (turbulence->type() != "Stokes")
+{
+    FatalErrorInFunction
+        << "the momentum transport model is " << turbulence->type()
+        << ": fiberFoam solves a Newtonian carrier fluid; set"
+        << " simulationType laminar with laminarModel Stokes in"
+        << " constant/turbulenceProperties" << exit(FatalError);
+}
+
 #include "createFvOptions.H"
 #include "createBodyForce.H"
 

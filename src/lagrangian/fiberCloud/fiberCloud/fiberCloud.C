@@ -55,6 +55,14 @@ void Foam::fiberCloud::readFluidProperties()
     const IOdictionary& transport =
         mesh_.lookupObject<IOdictionary>("transportProperties");
 
+    const word model(transport.get<word>("transportModel"));
+    if (model != "Newtonian")
+    {
+        FatalIOErrorInFunction(transport)
+            << "transportModel " << model << ": the fibers' drag, contacts"
+            << " and coupling use one Newtonian viscosity nu; set"
+            << " transportModel Newtonian" << exit(FatalIOError);
+    }
     nu_ = dimensionedScalar("nu", dimViscosity, transport).value();
     if (!transport.found("rho"))
     {
