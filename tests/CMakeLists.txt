@@ -73,7 +73,8 @@ set_tests_properties(tutorial.forcedBox PROPERTIES LABELS tutorial TIMEOUT 900)
 # (tests/cases/fiberBox for the fiber cloud) and asserts physics, exact
 # agreement or a refusal with its reason
 foreach(test parallel restart continuation couplingBalance heldFibers orbitDrift
-        badInput randomPlacement contacts magneticChains vorticityPotential)
+        badInput randomPlacement contacts magneticChains vorticityPotential
+        plainFluid)
     add_test(NAME case.${test}
              COMMAND ${FIBERFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cases/${test}.py)
     set_tests_properties(case.${test} PROPERTIES LABELS case TIMEOUT 900)

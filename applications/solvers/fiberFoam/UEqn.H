@@ -5,11 +5,14 @@ tmp<fvVectorMatrix> tUEqn
     fvm::ddt(U) + fvm::div(phi, U)
   + turbulence->divDevReff(U)
  ==
-    fibers.SU(U)
-  + bodyForce
+    bodyForce
   + fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
+if (fibers.valid())
+{
+    UEqn -= fibers->SU(U);
+}
 
 UEqn.relax();
 

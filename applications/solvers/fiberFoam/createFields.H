@@ -40,19 +40,19 @@ autoPtr<incompressible::turbulenceModel> turbulence
     incompressible::turbulenceModel::New(U, phi, laminarTransport)
 );
 
-// The fibers' drag, contacts and coupling take one Newtonian viscosity: a
-// stress model of the fluid's own (Maxwell, turbulence) would go unseen
-if (turbulence->type() != "Stokes")
-{
-    FatalErrorInFunction
-        << "the momentum transport model is " << turbulence->type()
-        << ": fiberFoam solves a Newtonian carrier fluid; set"
-        << " simulationType laminar with laminarModel Stokes in"
-        << " constant/turbulenceProperties" << exit(FatalError);
-}
-
 #include "createFvOptions.H"
 #include "createBodyForce.H"
 
-Info<< "Constructing the fiber cloud" << endl;
-fiberCloud fibers("fiberCloud", U);
+// The fiber cloud, when the case has one (constant/fiberCloudProperties)
+autoPtr<fiberCloud> fibers(fiberCloud::New("fiberCloud", U));
+
+// The fibers' drag, contacts and coupling take one Newtonian viscosity: a
+// stress model of the fluid's own (Maxwell, turbulence) would go unseen
+if (fibers.valid() && turbulence->type() != "Stokes")
+{
+    FatalErrorInFunction
+        << "the momentum transport model is " << turbulence->type()
+        << ": the fiber cloud needs a Newtonian carrier fluid; set"
+        << " simulationType laminar with laminarModel Stokes in"
+        << " constant/turbulenceProperties" << exit(FatalError);
+}

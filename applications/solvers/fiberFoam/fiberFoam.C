@@ -17,7 +17,9 @@ Description
     with fluid inertia and finite-volume options, on the shear box (cyclic
     sides, a still bottom wall and a moving top wall). Each time step the
     fibers move first, in the flow of the previous step; then the fluid is
-    solved with their reaction.
+    solved with their reaction. A case without constant/fiberCloudProperties
+    is the carrier fluid alone, on any mesh: the equations and steps of
+    pimpleFoam (static mesh, no MRF).
 
     Momentum equation, in kinematic form (p and sources over the density):
 
@@ -163,13 +165,16 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
-        checkPisoCorrectors(mesh, pimple, laminarTransport);
 
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        fibers.evolve();
+        if (fibers.valid())
+        {
+            checkPisoCorrectors(mesh, pimple, laminarTransport);
+            fibers->evolve();
+        }
 
         // Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -188,7 +193,10 @@ int main(int argc, char *argv[])
             }
         }
 
-        fibers.reportHeldDrag(U);
+        if (fibers.valid())
+        {
+            fibers->reportHeldDrag(U);
+        }
 
         writeOldTimes(U);
         writeOldTimes(phi);

@@ -134,17 +134,4 @@ IOdictionary flowState
 readFlowState(flowState, flow, U, boxMap);
 
 // The fiber cloud, when the case has one (constant/fiberCloudProperties)
-autoPtr<fiberCloud> fibers;
-if
-(
-    IOobject
-    (
-        "fiberCloudProperties",
-        runTime.constant(),
-        mesh
-    ).typeHeaderOk<IOdictionary>(true)
-)
-{
-    Info<< "Constructing the fiber cloud" << endl;
-    fibers.reset(new fiberCloud("fiberCloud", U));
-}
+autoPtr<fiberCloud> fibers(fiberCloud::New("fiberCloud", U));

@@ -602,6 +602,31 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
 }
 
 
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::fiberCloud> Foam::fiberCloud::New
+(
+    const word& cloudName,
+    const volVectorField& U
+)
+{
+    IOobject properties
+    (
+        cloudName + "Properties",
+        U.time().constant(),
+        U.mesh()
+    );
+    if (!properties.typeHeaderOk<IOdictionary>(true))
+    {
+        Info<< "No " << properties.name() << ": the carrier fluid alone"
+            << endl;
+        return nullptr;
+    }
+    Info<< "Constructing the fiber cloud" << endl;
+    return autoPtr<fiberCloud>(new fiberCloud(cloudName, U));
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::fiberCloud::nFibers() const

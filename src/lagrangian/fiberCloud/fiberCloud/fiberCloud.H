@@ -191,6 +191,14 @@ public:
         //  time, places the initial fibers at the start of the case
         fiberCloud(const word& cloudName, const volVectorField& U);
 
+        //- The case's cloud when it has constant/<cloudName>Properties,
+        //  else none (the carrier fluid alone)
+        static autoPtr<fiberCloud> New
+        (
+            const word& cloudName,
+            const volVectorField& U
+        );
+
         //- No copy construct
         fiberCloud(const fiberCloud&) = delete;
 
