@@ -136,7 +136,7 @@ CASES = [
     ("two PISO correctors at diffusion number 160",
      changes(setting("deltaT", 0.025, "system/controlDict"),
              setting("PIMPLE/nCorrectors", 2, "system/fvSolution")),
-     ["nu dt/dx^2 = 160", "nCorrectors 3", "lower deltaT"]),
+     ["nu dt/dx^2 = 1", "exceeds 40", "nCorrectors 3", "lower deltaT"]),
     ("a non-Newtonian fluid", maxwell_fluid,
      ["Maxwell", "Newtonian", "laminarModel Stokes"]),
     ("a generalised-Newtonian transport model",

@@ -5,7 +5,8 @@ fluid alone, on any mesh: bit for bit pimpleFoam.
 OpenFOAM's own pimpleFoam tutorial planarPoiseuille (from the source
 set-up unpacked: a channel started by a pressure-gradient source, with the
 laminar models Stokes and Maxwell), run to t = 0.5 with pimpleFoam and
-with fiberFoam: every field both write at the end time must be identical.
+with fiberFoam: the end time must hold the same files, every field
+identical.
 The shear-box checks, the fiber cloud and its Newtonian-fluid check do
 not apply there.
 """
@@ -67,11 +68,14 @@ def main():
         different = [n for n in fields if not filecmp.cmp(
             os.path.join(reference, END, n), os.path.join(case, END, n),
             shallow=False)]
-        ok = len(fields) >= 2 and not different
+        extra = sorted(set(os.listdir(os.path.join(case, END)))
+                       - set(names))
+        ok = len(fields) >= 2 and not different and not extra
         failures += not ok
         print(f"planarPoiseuille ({model}): {len(fields)} fields at t = "
               f"{END} ({', '.join(fields)}); different from pimpleFoam: "
-              f"{different or 'none'}: {'PASS' if ok else 'FAIL'}")
+              f"{different or 'none'}; written by fiberFoam alone: "
+              f"{extra or 'none'}: {'PASS' if ok else 'FAIL'}")
     print(f"{2 - failures} passed, {failures} failed")
     return 1 if failures else 0
 

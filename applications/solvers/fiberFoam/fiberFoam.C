@@ -93,36 +93,51 @@ void evaluateProcessorPatches(FieldType& field)
 
 //- Stop when PISO has too few pressure correctors for the step: with two,
 //  a mode of the cell velocities that carries no face flux grows from
-//  round-off once the viscous diffusion number nu dt/dx^2 is large (the
-//  shear box with no fibers, 1000 steps: none at 32, 43 and 50; it
-//  diverged at 64 and 155 and grew at 87; three correctors held it at 155
-//  over 2000 steps and at 620)
+//  round-off at large viscous diffusion numbers nu dt/dx^2, dx the smallest
+//  cell spacing (the shear box with no fibers, cubic cells, 1500 steps:
+//  none at 10 to 40, 50 and 54; growth at 44 to 46, 64, 87 and 155; three
+//  correctors held it at 45, 155, 620 and 1000). On cells of unequal sides
+//  it grew with three correctors too (4:1 cells, nu dt/dz^2 126 and 317):
+//  warn there
 void checkPisoCorrectors
 (
-    const fvMesh& mesh,
+    const shearBox& box,
     const pimpleControl& pimple,
-    const singlePhaseTransportModel& transport
+    const singlePhaseTransportModel& transport,
+    const scalar dt
 )
 {
-    const scalar maxDiffusionNumber = 55;
-    if (pimple.nCorrPISO() >= 3)
+    const scalar maxDiffusionNumber = 40;
+    const scalar dx = min(min(box.spacing(0), box.spacing(1)), box.spacing(2));
+    const scalar dxMax =
+        max(max(box.spacing(0), box.spacing(1)), box.spacing(2));
+    const scalar nu = gMax(transport.nu()().primitiveField());
+    const scalar diffusionNumber = nu*dt/sqr(dx);
+    if (diffusionNumber <= maxDiffusionNumber)
     {
         return;
     }
-    const scalar dx = Foam::cbrt(gMin(mesh.V()));
-    const scalar nu = gMax(transport.nu()().primitiveField());
-    const scalar dt = mesh.time().deltaTValue();
-    const scalar diffusionNumber = nu*dt/sqr(dx);
-    if (diffusionNumber > maxDiffusionNumber)
+    if (pimple.nCorrPISO() < 3)
     {
         FatalErrorInFunction
             << "the viscous diffusion number nu dt/dx^2 = " << diffusionNumber
-            << " exceeds " << maxDiffusionNumber << " with PIMPLE nCorrectors "
-            << pimple.nCorrPISO() << ": with fewer than three pressure"
-            << " correctors a zero-flux mode of the cell velocities grows"
-            << " from round-off there. Set nCorrectors 3 in system/fvSolution"
-            << " PIMPLE, or lower deltaT to "
+            << " (dx the smallest cell spacing) exceeds " << maxDiffusionNumber
+            << " with PIMPLE nCorrectors " << pimple.nCorrPISO() << ": with"
+            << " fewer than three pressure correctors a zero-flux mode of the"
+            << " cell velocities grows from round-off there. Set nCorrectors"
+            << " 3 in system/fvSolution PIMPLE, or lower deltaT to "
             << maxDiffusionNumber*sqr(dx)/nu << " s" << exit(FatalError);
+    }
+    static bool warned = false;
+    if (dxMax > 1.5*dx && !warned)
+    {
+        warned = true;
+        WarningInFunction
+            << "cells of spacing " << dx << " to " << dxMax << " m at nu"
+            << " dt/dx^2 = " << diffusionNumber << ": on cells of unequal"
+            << " sides a zero-flux mode of the cell velocities grew even with"
+            << " three PISO correctors; use cubic cells or deltaT below "
+            << maxDiffusionNumber*sqr(dx)/nu << " s" << endl;
     }
 }
 
@@ -172,7 +187,11 @@ int main(int argc, char *argv[])
 
         if (fibers.valid())
         {
-            checkPisoCorrectors(mesh, pimple, laminarTransport);
+            checkPisoCorrectors
+            (
+                fibers->box(), pimple, laminarTransport,
+                runTime.deltaTValue()
+            );
             fibers->evolve();
         }
 
@@ -198,8 +217,11 @@ int main(int argc, char *argv[])
             fibers->reportHeldDrag(U);
         }
 
-        writeOldTimes(U);
-        writeOldTimes(phi);
+        if (fibers.valid())
+        {
+            writeOldTimes(U);
+            writeOldTimes(phi);
+        }
         runTime.write();
 
         runTime.printExecutionTime(Info);
