@@ -139,6 +139,18 @@ void fiberCore::magneticCharges::addWallImages
 }
 
 
+double fiberCore::magneticCharges::fieldTorqueScale
+(
+    const double l,
+    const double D,
+    const double M,
+    const double H0
+)
+{
+    return mu0*M*0.25*M_PI*D*D*l*H0;
+}
+
+
 Eigen::Vector3d fiberCore::magneticCharges::fieldTorque
 (
     const Eigen::Vector3d& z,
@@ -149,8 +161,7 @@ Eigen::Vector3d fiberCore::magneticCharges::fieldTorque
     const Eigen::Vector3d& eH
 )
 {
-    const double q = M*0.25*M_PI*D*D*z.dot(eH);
-    return mu0*q*l*H0*z.cross(eH);
+    return fieldTorqueScale(l, D, M, H0)*z.dot(eH)*z.cross(eH);
 }
 
 
@@ -165,8 +176,8 @@ Eigen::Matrix3d fiberCore::magneticCharges::fieldTorqueGradient
 )
 {
     // T = c (z.e)(z x e): dT = c [(z x e) e^T - (z.e) [e]x] dz
-    const double c = mu0*M*0.25*M_PI*D*D*l*H0;
-    return c*(z.cross(eH)*eH.transpose() - z.dot(eH)*crossMatrix(eH));
+    return fieldTorqueScale(l, D, M, H0)
+       *(z.cross(eH)*eH.transpose() - z.dot(eH)*crossMatrix(eH));
 }
 
 

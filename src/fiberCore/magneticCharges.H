@@ -115,6 +115,9 @@ struct magneticCharges
         std::vector<magneticPole>& images
     );
 
+    //- Scale c = mu0 M S l H0 of the field torque T = c (z.e_H)(z x e_H)
+    static double fieldTorqueScale(double l, double D, double M, double H0);
+
     //- Torque of the uniform field on a fiber: mu0 q l z x H0 e_H
     static Eigen::Vector3d fieldTorque
     (

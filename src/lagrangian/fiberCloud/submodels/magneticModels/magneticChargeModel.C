@@ -323,8 +323,10 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::maxDeltaT() const
     );
     // The field torque's stiffness mu0 M S l H0 over the rotational drag
     // across the axis
-    const scalar stiffness = fiberCore::magneticCharges::mu0*M_
-       *0.25*M_PI*sqr(shape.diameter())*shape.length()*H0_;
+    const scalar stiffness = fiberCore::magneticCharges::fieldTorqueScale
+    (
+        shape.length(), shape.diameter(), M_, H0_
+    );
     const fiberCore::vector3 z(0, 0, 1), across(1, 0, 0);
     const scalar drag = across.dot
     (
