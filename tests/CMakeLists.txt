@@ -55,7 +55,7 @@ gtest_discover_tests(vorticityPotentialTests TEST_PREFIX "unit.")
 
 # Validation cases: each Allrun exits non-zero when a tolerance is missed
 foreach(case couetteStartup fluidCrossCheck jefferyOrbit pulledFiber
-        magneticFiberShear)
+        magneticFiberShear diluteRheology)
     add_test(NAME validation.${case}
              COMMAND ${FIBERFOAM_DIR}/validation/${case}/Allrun)
     set_tests_properties(validation.${case} PROPERTIES
@@ -74,7 +74,7 @@ set_tests_properties(tutorial.forcedBox PROPERTIES LABELS tutorial TIMEOUT 900)
 # agreement or a refusal with its reason
 foreach(test parallel restart continuation couplingBalance heldFibers orbitDrift
         badInput randomPlacement contacts magneticChains vorticityPotential
-        plainFluid)
+        plainFluid stressletCoupling)
     add_test(NAME case.${test}
              COMMAND ${FIBERFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cases/${test}.py)
     set_tests_properties(case.${test} PROPERTIES LABELS case TIMEOUT 900)

@@ -9,6 +9,7 @@ License
 
 #include "fiberContact.H"
 #include "segmentDistance.H"
+#include "spheroidStresslet.H"
 
 #include <algorithm>
 #include <cmath>
@@ -54,8 +55,8 @@ double facingLength
 }
 
 // The laws for a contact at gap d along n, lever arm r from i's centre,
-// the other body's contact-point velocity vOther and the lubrication
-// resistance at that gap
+// the other body's contact-point velocity vOther, the lubrication
+// resistance at that gap and the fiber's share of the virial's separation
 fiberCore::contactRecord addContact
 (
     fiberCore::fiberMotionSystem& system,
@@ -65,6 +66,7 @@ fiberCore::contactRecord addContact
     const vector3& r,
     const vector3& vOther,
     const double lubrication,
+    const vector3& virialArm,
     const fiberCore::contactParameters& p
 )
 {
@@ -72,7 +74,7 @@ fiberCore::contactRecord addContact
 
     fiberCore::contactRecord record
     {
-        false, d, n, vector3::Zero(), 0, 0, r, vOther
+        false, d, n, vector3::Zero(), 0, 0, r, vOther, virialArm
     };
     if (d > std::max(p.roughness, p.outerGap))
     {
@@ -132,6 +134,33 @@ fiberCore::vector3 fiberCore::frictionForce
 }
 
 
+fiberCore::vector3 fiberCore::contactForce
+(
+    const contactRecord& record,
+    const vector3& v,
+    const vector3& omega
+)
+{
+    const vector3& n = record.normal;
+    const vector3 slip = v + omega.cross(record.lever) - record.otherVelocity;
+    return record.normalForce + frictionForce(record, v, omega)
+        - record.lubricationResistance*n.dot(slip)*n;
+}
+
+
+fiberCore::tensor3 fiberCore::contactStress
+(
+    const contactRecord& record,
+    const vector3& v,
+    const vector3& omega
+)
+{
+    const vector3 F = contactForce(record, v, omega);
+    return pairVirial(record.virialArm, F)
+        + coupleStress(record.lever.cross(F));
+}
+
+
 fiberCore::contactRecord fiberCore::addFiberContact
 (
     fiberMotionSystem& system,
@@ -167,7 +196,11 @@ fiberCore::contactRecord fiberCore::addFiberContact
         )
       : 0;
 
-    return addContact(system, i, d, n, r, vOther, lubrication, parameters);
+    return addContact
+    (
+        system, i, d, n, r, vOther, lubrication, 0.5*(i.centre - j.centre),
+        parameters
+    );
 }
 
 
@@ -196,6 +229,7 @@ void fiberCore::addWallContacts
         {
             const double side = wall == zMin ? -1 : 1;
             const double d = side*(wall - end(2)) - a;
+            const vector3 lever(s*i.axis + vector3(0, 0, side*a));
             const double lubrication = d < parameters.outerGap
               ? contactLaws::wallLubricationResistance
                 (
@@ -210,9 +244,8 @@ void fiberCore::addWallContacts
             (
                 addContact
                 (
-                    system, i, d, vector3(0, 0, side),
-                    s*i.axis + vector3(0, 0, side*a),
-                    vector3::Zero(), lubrication, parameters
+                    system, i, d, vector3(0, 0, side), lever,
+                    vector3::Zero(), lubrication, -lever, parameters
                 )
             );
         }

@@ -90,11 +90,37 @@ struct contactRecord
     //  velocity, for the friction force at solved velocities
     vector3 lever;
     vector3 otherVelocity;
+
+    //- The fiber's share of the separation in the interaction virial:
+    //  half the centres' separation x_i - x_j from the other fiber, or the
+    //  whole distance x_i - y from the contact point y on a wall
+    vector3 virialArm;
 };
 
 
 //- Friction force of a contact for fiber i's velocities v, omega
 vector3 frictionForce
+(
+    const contactRecord& record,
+    const vector3& v,
+    const vector3& omega
+);
+
+
+//- The whole contact force (normal, friction, lubrication) on fiber i
+//  for its velocities v, omega
+vector3 contactForce
+(
+    const contactRecord& record,
+    const vector3& v,
+    const vector3& omega
+);
+
+
+//- Fiber i's share of the particle stress of a contact at its velocities
+//  v, omega: the virial -F virialArm^T and the couple 1/2 eps.(lever x F)
+//  (spheroidStresslet.H)
+tensor3 contactStress
 (
     const contactRecord& record,
     const vector3& v,

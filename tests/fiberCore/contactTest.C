@@ -3,6 +3,7 @@
 
 #include "fiberContact.H"
 #include "spheroidDrag.H"
+#include "spheroidStresslet.H"
 
 #include <gtest/gtest.h>
 
@@ -351,4 +352,90 @@ TEST(fiberContact, measuredStableStepAgainstTheContactStiffness)
               << " zeta/k" << std::endl;
     EXPECT_GE(largestStable, 1.0);
     EXPECT_LT(largestStable, 4.0);
+}
+
+TEST(fiberContact, pairStressIsTheVirialOverTheCentres)
+{
+    // Two crossed fibers pressed together, one sliding: their two shares
+    // (virial over half the centres' separation, couple of the torque
+    // about each centre) add up to -F r^T over the centres and the couples
+    // of the two torques, whatever the lever arms
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int tested = 0;
+    for (int pair = 0; pair < 500 && tested < 50; ++pair)
+    {
+        bodyState i = fiber(vector3::Zero(), vector3(u(gen), u(gen), u(gen)));
+        const bodyState j = fiber
+        (
+            vector3(4e-5*u(gen), 4e-5*u(gen), 1e-5*u(gen)),
+            vector3(u(gen), u(gen), u(gen))
+        );
+        i.v = vector3(1e-4*u(gen), 1e-4*u(gen), 1e-4*u(gen));
+        fiberMotionSystem si, sj;
+        const contactRecord ri =
+            addFiberContact(si, i, j, vector3(1, 0, 0), parameters(1e-6));
+        const contactRecord rj =
+            addFiberContact(sj, j, i, vector3(-1, 0, 0), parameters(1e-6));
+        if (!ri.active || ri.normalForce.norm() == 0)
+        {
+            continue;
+        }
+        ++tested;
+        const vector3 Fi = contactForce(ri, i.v, i.omega);
+        const vector3 Fj = contactForce(rj, j.v, j.omega);
+        const tensor3 sum =
+            contactStress(ri, i.v, i.omega) + contactStress(rj, j.v, j.omega);
+        const tensor3 expected =
+            -0.5*(Fi - Fj)*(i.centre - j.centre).transpose()
+          + coupleStress(ri.lever.cross(Fi) + rj.lever.cross(Fj));
+        EXPECT_LT((sum - expected).norm(), 1e-12*Fi.norm()*1e-4);
+    }
+    EXPECT_GE(tested, 20);
+
+    // Parallel fibers side by side: a pressure -F_z dz on Sigma_zz alone
+    const double dz = 1e-5 - 0.5*roughness;
+    const bodyState i = fiber(vector3::Zero(), vector3(1, 0, 0));
+    const bodyState j = fiber(vector3(0, 0, dz), vector3(1, 0, 0));
+    contactParameters p = parameters(1e-6);
+    p.outerGap = 0;
+    fiberMotionSystem si, sj;
+    const contactRecord ri = addFiberContact(si, i, j, vector3(0, 0, 1), p);
+    const contactRecord rj = addFiberContact(sj, j, i, vector3(0, 0, -1), p);
+    tensor3 S = contactStress(ri, i.v, i.omega)
+      + contactStress(rj, j.v, j.omega);
+    const double Fz = contactForce(rj, j.v, j.omega).z();
+    EXPECT_GT(Fz, 0);
+    EXPECT_NEAR(S(2, 2), -Fz*dz, 1e-12*Fz*dz);
+    S(2, 2) = 0;
+    EXPECT_LT(S.norm(), 1e-12*Fz*dz);
+}
+
+TEST(fiberContact, wallStressIsTheForceMomentAboutTheContactPoint)
+{
+    // A fiber pressed on the bottom wall: the wall's normal force F at the
+    // contact point y contributes -F (x - y)^T + 1/2 eps.((y - x) x F), the
+    // symmetric part of F (y - x)^T: a pressure -F_z a on Sigma_zz
+    const double a = 0.5e-5;
+    const bodyState i = fiber
+    (
+        vector3(0, 0, a - 0.5*roughness), vector3(0, 1, 0)
+    );
+    contactParameters p = parameters(1e-6);
+    p.outerGap = 0;
+    fiberMotionSystem system;
+    std::vector<contactRecord> records;
+    addWallContacts(system, i, 0, 1e-3, p, records);
+    tensor3 S = tensor3::Zero();
+    double Fz = 0;
+    for (const contactRecord& r : records)
+    {
+        S += contactStress(r, i.v, i.omega);
+        Fz += contactForce(r, i.v, i.omega).z();
+    }
+    EXPECT_GT(Fz, 0);
+    EXPECT_NEAR(S(2, 2), -Fz*a, 1e-12*Fz*a);
+    EXPECT_LT((S - S.transpose()).norm(), 1e-12*Fz*a);
+    S(2, 2) = 0;
+    EXPECT_LT(S.norm(), 1e-12*Fz*a);
 }

@@ -5,6 +5,7 @@
 #include "periodicBins.H"
 #include "segmentDistance.H"
 #include "torquePair.H"
+#include "stressletDipoles.H"
 
 #include <gtest/gtest.h>
 
@@ -246,5 +247,53 @@ TEST(torquePair, momentIsTheTorqueAndSumIsZero)
         }
         EXPECT_LT((moment - T).norm(), 1e-14*T.norm());
         EXPECT_LT(sum.norm(), 1e-14*T.norm()/D);
+    }
+}
+
+TEST(stressletDipoles, firstMomentIsMinusTheStressletOnTheCellsToo)
+{
+    // Sum and moment zero, first moment sum f x^T = -S of the point
+    // forces, and of the cells' forces once spread by the kernel (also at
+    // the walls and across cyclic faces)
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const boxKernel kernel
+    (
+        Vector3d::Zero(), L, {8, 8, 8}, {true, true, false}
+    );
+    std::mt19937 gen(13);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const double d = 1e-5;
+    for (int sample = 0; sample < 500; ++sample)
+    {
+        Eigen::Matrix3d A;
+        for (int k = 0; k < 9; ++k)
+        {
+            A(k/3, k%3) = 1e-12*u(gen);
+        }
+        const Eigen::Matrix3d S =
+            0.5*(A + A.transpose()) - (A.trace()/3)*Eigen::Matrix3d::Identity();
+        const Vector3d c
+        (
+            L(0)*(0.5 + 0.55*u(gen)), L(1)*(0.5 + 0.5*u(gen)),
+            L(2)*(0.5 + 0.49*u(gen))
+        );
+        Vector3d sum = Vector3d::Zero(), moment = Vector3d::Zero();
+        Eigen::Matrix3d first = Eigen::Matrix3d::Zero();
+        Eigen::Matrix3d cells = Eigen::Matrix3d::Zero();
+        for (const pointForce& p : stressletDipoles(S, d))
+        {
+            sum += p.force;
+            moment += p.offset.cross(p.force);
+            first += p.force*p.offset.transpose();
+            for (const kernelWeight& w : kernel.weights(c + p.offset))
+            {
+                cells += w.weight*p.force*(w.centre - c).transpose();
+            }
+        }
+        const double scale = S.norm();
+        EXPECT_LT(sum.norm(), 1e-14*scale/d);
+        EXPECT_LT(moment.norm(), 1e-14*scale);
+        EXPECT_LT((first + S).norm(), 1e-14*scale);
+        EXPECT_LT((cells + S).norm(), 1e-9*scale);
     }
 }

@@ -7,8 +7,11 @@ its period, measured from the angle history (times of successive half
 turns), against T_J = 2 pi/gammaDot (re + 1/re), re from Cox's
 equivalence.
 
-  1. l/D in {5, 10, 20, 50}, one-way and two-way coupled: |T/T_J - 1|
-     (tolerance 1%).
+  1. l/D in {5, 10, 20, 50}, one-way and two-way coupled, two-way also
+     with the fiber's stresslet given to the fluid (twoWay+S):
+     |T/T_J - 1| (tolerance 1%; twoWay+S up to l/dx = 0.8, beyond it
+     the fiber samples its own stresslet's disturbance, reported and
+     checked to grow with l/dx).
   2. Time-step convergence (l/D = 10, one-way, 4^3 mesh): the error for
      three steps, and its order.
   3. The same fibers carried by vorticityPotentialFoam, the vorticity-
@@ -36,10 +39,14 @@ from fiberfoam.verdict import Verdict  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 GAMMA_DOT = 10.0
 DIAMETER = 1e-5
+# twoWay+S is checked to 1% up to this l/dx (8^3 cells), reported beyond
+STRESSLET_REACH = 0.8
 
 
-def run_fiber(name, aspect, coupling, delta_t, cells=8, solver="fiberFoam"):
-    """Run one fiber of l/D = aspect; return (t, angle, T, T_J)."""
+def run_fiber(name, aspect, coupling, delta_t, cells=8, solver="fiberFoam",
+              stresslet=False):
+    """Run one fiber of l/D = aspect (two-way: its stresslet given to the
+    fluid too if asked); return (t, angle, T, T_J)."""
     re = cox_aspect_ratio(aspect)
     period = jeffery_period(GAMMA_DOT, re)
     case = make_case(
@@ -47,6 +54,8 @@ def run_fiber(name, aspect, coupling, delta_t, cells=8, solver="fiberFoam"):
         [("constant/fiberCloudProperties", "fibers/length", aspect * DIAMETER),
          ("constant/fiberCloudProperties", "fibers/diameter", DIAMETER),
          ("constant/fiberCloudProperties", "coupling/type", coupling),
+         ("constant/fiberCloudProperties", "coupling/stresslet",
+          str(stresslet).lower()),
          ("controlDict", "deltaT", delta_t),
          ("controlDict", "endTime", round(1.15 * period, 3)),
          ("caseParameters", "nx", cells),
@@ -69,20 +78,40 @@ def main():
     args = parser.parse_args()
     result = Verdict("jefferyOrbit")
 
-    print(f"{'l/D':>6} {'re':>8} {'coupling':>9} {'T [s]':>12} "
+    print(f"{'l/D':>6} {'re':>8} {'coupling':>12} {'T [s]':>12} "
           f"{'T_J [s]':>12} {'error':>10}")
     worst = 0
     curves = {}
+    self_disturbance = []
     for aspect in args.aspects:
-        for coupling in ("oneWay", "twoWay"):
-            t, angle, T, TJ = run_fiber(f"lD{aspect:g}_{coupling}", aspect,
-                                        coupling, args.deltaT)
+        # twoWay+S: the stresslet given to the fluid too
+        for coupling, stresslet in (("oneWay", False), ("twoWay", False),
+                                    ("twoWay", True)):
+            label = coupling + ("+S" if stresslet else "")
+            t, angle, T, TJ = run_fiber(f"lD{aspect:g}_{label}", aspect,
+                                        coupling, args.deltaT,
+                                        stresslet=stresslet)
             error = abs(T / TJ - 1)
-            worst = max(worst, error)
+            reach = aspect * DIAMETER / (1e-3 / 8)
+            if stresslet:
+                self_disturbance.append((reach, error))
+            if not stresslet or reach <= STRESSLET_REACH:
+                worst = max(worst, error)
             curves.setdefault(aspect, (t, angle))
             print(f"{aspect:6g} {cox_aspect_ratio(aspect):8.3f} "
-                  f"{coupling:>9} {T:12.6f} {TJ:12.6f} {error:10.2e}")
+                  f"{label:>12} {T:12.6f} {TJ:12.6f} {error:10.2e}"
+                  + (f"   l/dx {reach:.2g}" if stresslet else ""))
     result.check("max period error", worst, 0.01, worst <= 0.01)
+    # Its own stresslet's disturbance, sampled by the fiber, grows with
+    # the fiber's length over the cell
+    self_disturbance.sort()
+    growing = all(b[1] > a[1] for a, b in zip(self_disturbance,
+                                              self_disturbance[1:]))
+    print("twoWay+S: the fiber samples its own stresslet's disturbance; "
+          "period error against l/dx: " + ", ".join(
+              f"{e:.2g} at {r:.2g}" for r, e in self_disturbance))
+    result.check("twoWay+S error grows with l/dx", int(not growing), 0,
+                 growing)
 
     print("\ntime-step convergence (l/D = 10, one-way, 4^3 cells)")
     print(f"{'deltaT':>8} {'error':>12} {'order':>7}")

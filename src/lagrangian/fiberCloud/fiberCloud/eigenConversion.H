@@ -51,6 +51,17 @@ inline Eigen::Matrix3d toEigen(const tensor& T)
     return M;
 }
 
+
+inline tensor toFoam(const Eigen::Matrix3d& M)
+{
+    return tensor
+    (
+        M(0, 0), M(0, 1), M(0, 2),
+        M(1, 0), M(1, 1), M(1, 2),
+        M(2, 0), M(2, 1), M(2, 2)
+    );
+}
+
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -15,6 +15,7 @@ License
 #include "eigenConversion.H"
 #include "wallPolyPatch.H"
 #include "fvmSup.H"
+#include "spheroidStresslet.H"
 
 #include <stdexcept>
 
@@ -366,6 +367,56 @@ void Foam::fiberCloud::printScene() const
 }
 
 
+void Foam::fiberCloud::addStress
+(
+    const fiberParticle& p,
+    const fiberCore::fiberShape& shape,
+    const tensor& stresslet,
+    const fiberCore::vector3& z0,
+    const fiberCore::vector3& zLaw,
+    const fiberCore::vector3& v,
+    const fiberCore::vector3& omega,
+    const scalar lever,
+    const scalar weight
+)
+{
+    typedef fiberStress::contribution part;
+    stress_->add(part::stresslet, stresslet, weight);
+    // The field torque at the axis its linearisation reaches with omega
+    stress_->add
+    (
+        part::fieldCouple,
+        toFoam
+        (
+            fiberCore::coupleStress
+            (
+                magnetic_->fieldTorque
+                (
+                    p, fiberCore::rotateAxis(z0, omega, lever)
+                )
+            )
+        ),
+        weight
+    );
+    stress_->add(part::contacts, toFoam(contact_->stress(v, omega)), weight);
+    stress_->add(part::magnetic, toFoam(magnetic_->pairStress(p)), weight);
+    if (particleInertia_)
+    {
+        // Off the walls' shear flow (the bottom wall is still)
+        const fiberCore::vector3 vOff
+        (
+            v - fiberCore::vector3
+            (
+                shearRate_*(p.position().z() - box_.zMin()), 0, 0
+            )
+        );
+        const fiberCore::tensor3 reynolds(vOff*vOff.transpose());
+        stress_->add(part::inertia, -shape.mass()*toFoam(reynolds), weight);
+    }
+    stress_->addFiber(toFoam(zLaw), toFoam(magnetic_->moment(p)), weight);
+}
+
+
 void Foam::fiberCloud::evolveFiber
 (
     fiberParticle& p,
@@ -452,10 +503,13 @@ void Foam::fiberCloud::evolveFiber
         ),
         0
     );
+    const tensor S(toFoam(hydrodynamics_->stresslet(shape, zLaw, flow, omega)));
     coupling_->deposit(centre, toFoam(zLaw), p.diameter(),
-        weight*toFoam(Fh), weight*toFoam(Th), weight*heldDrag);
+        weight*toFoam(Fh), weight*toFoam(Th), weight*S, weight*heldDrag);
     forceOnFibers_ += weight*toFoam(Fh);
     torqueOnFibers_ += weight*((centre ^ toFoam(Fh)) + toFoam(Th));
+
+    addStress(p, shape, S, z0, zLaw, v, omega, lever, weight);
 
     const fiberCore::vector3 w(flow.u - v);
     slip += w.norm();
@@ -597,6 +651,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     {
         history_.reset(new fiberHistory(dict_.subDict("history"), *this));
     }
+    stress_.reset(new fiberStress(*this));
 
     printScene();
 }
@@ -641,6 +696,7 @@ void Foam::fiberCloud::evolve()
     const clockValue start(clockValue::now());
 
     coupling_->clear();
+    stress_->clear();
     frictionRatio_ = 0;
     forceOnFibers_ = Zero;
     torqueOnFibers_ = Zero;
@@ -731,6 +787,7 @@ void Foam::fiberCloud::evolve()
     {
         history_->record();
     }
+    stress_->write(U_);
 
     const label N = nFibers();
     state_.set("nFibers", N);

@@ -60,6 +60,7 @@ SourceFiles
 #include "contactModel.H"
 #include "magneticModel.H"
 #include "fiberHistory.H"
+#include "fiberStress.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -142,6 +143,9 @@ private:
         //- History of chosen fibers (optional)
         autoPtr<fiberHistory> history_;
 
+        //- The suspension's stress, each step
+        autoPtr<fiberStress> stress_;
+
         //- Totals on all fibers this step: force, torque about the origin
         vector forceOnFibers_;
         vector torqueOnFibers_;
@@ -170,9 +174,24 @@ private:
         //  validated range
         void printScene() const;
 
+        //- Add a fiber's stress, of stresslet S, solved at v, omega with
+        //  the laws at zLaw (the axis z0 turning by omega over lever)
+        void addStress
+        (
+            const fiberParticle& p,
+            const fiberCore::fiberShape& shape,
+            const tensor& stresslet,
+            const fiberCore::vector3& z0,
+            const fiberCore::vector3& zLaw,
+            const fiberCore::vector3& v,
+            const fiberCore::vector3& omega,
+            const scalar lever,
+            const scalar weight
+        );
+
         //- Solve one fiber's velocities, rotate its axis, keep it off the
-        //  walls and deposit its reaction on the fluid
-        //  (a sub-step dt of the fluid step, the deposit weighted)
+        //  walls, deposit its reaction on the fluid and add its stress
+        //  (a sub-step dt of the fluid step, deposit and stress weighted)
         void evolveFiber
         (
             fiberParticle& p,

@@ -111,6 +111,14 @@ public:
             const fiberCore::vector3& omega
         ) const = 0;
 
+        //- The fiber's share of the particle stress of the contacts of the
+        //  last addTo, at its solved velocities (fiberContact.H)
+        virtual fiberCore::tensor3 stress
+        (
+            const fiberCore::vector3& v,
+            const fiberCore::vector3& omega
+        ) const = 0;
+
         //- Write the step's contact statistics
         virtual void report() const = 0;
 };

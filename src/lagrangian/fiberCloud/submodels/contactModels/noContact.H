@@ -80,6 +80,15 @@ public:
             return 0;
         }
 
+        virtual fiberCore::tensor3 stress
+        (
+            const fiberCore::vector3&,
+            const fiberCore::vector3&
+        ) const
+        {
+            return fiberCore::tensor3::Zero();
+        }
+
         virtual void report() const
         {}
 };

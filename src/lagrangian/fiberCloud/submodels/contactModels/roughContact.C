@@ -391,6 +391,21 @@ Foam::scalar Foam::contactModels::roughContact::frictionRatio
 }
 
 
+fiberCore::tensor3 Foam::contactModels::roughContact::stress
+(
+    const fiberCore::vector3& v,
+    const fiberCore::vector3& omega
+) const
+{
+    fiberCore::tensor3 S = fiberCore::tensor3::Zero();
+    for (const fiberCore::contactRecord& r : records_)
+    {
+        S += fiberCore::contactStress(r, v, omega);
+    }
+    return S;
+}
+
+
 void Foam::contactModels::roughContact::report() const
 {
     Info<< "contact: F_c " << parameters_.forceScale << " N, "

@@ -159,6 +159,12 @@ public:
             const fiberCore::vector3& omega
         ) const;
 
+        virtual fiberCore::tensor3 stress
+        (
+            const fiberCore::vector3& v,
+            const fiberCore::vector3& omega
+        ) const;
+
         virtual void report() const;
 };
 

@@ -99,8 +99,9 @@ public:
         //- Start a time step with nothing deposited
         virtual void clear() = 0;
 
-        //- Give the fluid -F and -T of a fiber (centre, axis, diameter),
-        //  with the fiber's held drag [kg/s]
+        //- Give the fluid -F, -T and (if asked) the first moment -S of a
+        //  fiber (centre, axis, diameter) of hydrodynamic force F, torque
+        //  T and stresslet S, with the fiber's held drag [kg/s]
         virtual void deposit
         (
             const vector& centre,
@@ -108,6 +109,7 @@ public:
             const scalar diameter,
             const vector& F,
             const vector& T,
+            const tensor& S,
             const scalar heldDrag
         ) = 0;
 

@@ -67,6 +67,7 @@ public:
             const scalar,
             const vector&,
             const vector&,
+            const tensor&,
             const scalar
         )
         {}

@@ -11,6 +11,7 @@ License
 #include "fiberCloud.H"
 #include "eigenConversion.H"
 #include "torquePair.H"
+#include "stressletDipoles.H"
 #include "PstreamBuffers.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -117,6 +118,7 @@ Foam::couplingModels::twoWayCoupling::twoWayCoupling
 :
     couplingModel(dict, cloud),
     kernel_(cloud.box().kernel()),
+    stresslet_(dict.getOrDefault<bool>("stresslet", false)),
     source_
     (
         cellFieldIO(cloud.mesh(), "fiberMomentumSource"),
@@ -162,10 +164,22 @@ void Foam::couplingModels::twoWayCoupling::deposit
     const scalar diameter,
     const vector& F,
     const vector& T,
+    const tensor& S,
     const scalar heldDrag
 )
 {
     addPointForce(centre, -F, heldDrag);
+    if (stresslet_)
+    {
+        for
+        (
+            const fiberCore::pointForce& pf
+          : fiberCore::stressletDipoles(toEigen(S), diameter)
+        )
+        {
+            addPointForce(centre + toFoam(pf.offset), toFoam(pf.force), 0);
+        }
+    }
 
     for
     (

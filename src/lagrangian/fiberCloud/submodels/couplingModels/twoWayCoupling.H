@@ -11,12 +11,16 @@ Class
 Description
     Two-way coupling: each fiber gives the fluid -F at its centre and its
     torque -T as the force pair -+(1/D) T x tau at r +- (D/2) tau,
-    tau = (T x z)/|T x z|, whose moment is exactly -T. Point forces go to
-    the cells with the shear box's cloud-in-cell kernel (fiberCore::
-    boxKernel): weights that sum to one and keep first moments, also next
-    to the walls, so the fluid receives to round-off the total force and
-    torque the fibers received. Contributions to cells on other processors
-    are sent to them.
+    tau = (T x z)/|T x z|, whose moment is exactly -T, and with
+    'stresslet true' its stresslet S as three force dipoles of arm D along
+    S's principal axes, whose first moment is -S (fiberCore::
+    stressletDipoles): without them a force- and torque-free fiber gives
+    the fluid nothing, and the walls do not see its stresslet. Point
+    forces go to the cells with the shear box's cloud-in-cell kernel
+    (fiberCore::boxKernel): weights that sum to one and keep first
+    moments, also next to the walls, so the fluid receives to round-off
+    the total force and torque the fibers received. Contributions to cells
+    on other processors are sent to them.
 
 SourceFiles
     twoWayCoupling.C
@@ -49,6 +53,9 @@ class twoWayCoupling
     // Private Data
 
         fiberCore::boxKernel kernel_;
+
+        //- Whether the fibers' stresslets go to the fluid too
+        bool stresslet_;
 
         //- Accumulated force per cell, then the kinematic source
         volVectorField::Internal source_;
@@ -99,6 +106,7 @@ public:
             const scalar diameter,
             const vector& F,
             const vector& T,
+            const tensor& S,
             const scalar heldDrag
         );
 

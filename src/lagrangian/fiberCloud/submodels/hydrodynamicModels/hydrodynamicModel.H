@@ -114,6 +114,16 @@ public:
             fiberCore::vector3& F,
             fiberCore::vector3& T
         ) const = 0;
+
+        //- Stresslet of the fiber turning at omega (zero without
+        //  hydrodynamics)
+        virtual fiberCore::tensor3 stresslet
+        (
+            const fiberCore::fiberShape& shape,
+            const fiberCore::vector3& axis,
+            const fiberCore::localFlow& flow,
+            const fiberCore::vector3& omega
+        ) const = 0;
 };
 
 

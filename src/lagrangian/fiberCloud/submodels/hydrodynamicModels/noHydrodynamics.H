@@ -87,6 +87,17 @@ public:
             F.setZero();
             T.setZero();
         }
+
+        virtual fiberCore::tensor3 stresslet
+        (
+            const fiberCore::fiberShape&,
+            const fiberCore::vector3&,
+            const fiberCore::localFlow&,
+            const fiberCore::vector3&
+        ) const
+        {
+            return fiberCore::tensor3::Zero();
+        }
 };
 
 

@@ -9,6 +9,7 @@ License
 
 #include "spheroidHydrodynamics.H"
 #include "fiberCloud.H"
+#include "spheroidStresslet.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -81,6 +82,20 @@ void Foam::hydrodynamicModels::spheroidHydrodynamics::forceAndTorque
     const fiberCore::spheroidDrag drag(shape, cloud_.fluidViscosity());
     F = drag.force(axis, flow, v);
     T = drag.torque(axis, flow, omega);
+}
+
+
+fiberCore::tensor3
+Foam::hydrodynamicModels::spheroidHydrodynamics::stresslet
+(
+    const fiberCore::fiberShape& shape,
+    const fiberCore::vector3& axis,
+    const fiberCore::localFlow& flow,
+    const fiberCore::vector3& omega
+) const
+{
+    return fiberCore::spheroidStresslet(shape, cloud_.fluidViscosity())
+        .stresslet(axis, flow.E, flow.Omega - omega);
 }
 
 

@@ -81,6 +81,14 @@ public:
             fiberCore::vector3& F,
             fiberCore::vector3& T
         ) const;
+
+        virtual fiberCore::tensor3 stresslet
+        (
+            const fiberCore::fiberShape& shape,
+            const fiberCore::vector3& axis,
+            const fiberCore::localFlow& flow,
+            const fiberCore::vector3& omega
+        ) const;
 };
 
 

@@ -11,6 +11,7 @@ License
 #include "fiberCloud.H"
 #include "eigenConversion.H"
 #include "spheroidDrag.H"
+#include "spheroidStresslet.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -60,50 +61,78 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
 }
 
 
-std::vector<fiberCore::magneticPole>
+std::vector<Foam::magneticModels::magneticChargeModel::chargeSource>
 Foam::magneticModels::magneticChargeModel::sourcesOf
 (
-    const FixedList<scalar, 9>& j
+    const fiberCore::vector3& c,
+    const fiberCore::vector3& axis,
+    const scalar length,
+    const scalar diameter,
+    const bool real
 ) const
 {
-    const Eigen::Vector3d cj(j[1], j[2], j[3]);
-    std::vector<fiberCore::magneticPole> sources;
+    const scalar zMin = cloud_.box().zMin(), zMax = cloud_.box().zMax();
+
+    // The images of the centre, in the order of each pole's images, are
+    // the centres of the image fibers
+    std::vector<fiberCore::magneticPole> centres;
+    if (wallImages_)
+    {
+        fiberCore::magneticCharges::addWallImages
+        (
+            fiberCore::magneticPole{c, 1}, zMin, zMax, reflections_, centres
+        );
+    }
+
+    std::vector<chargeSource> sources;
     for
     (
         const fiberCore::magneticPole& pole
       : fiberCore::magneticCharges::poles
         (
-            cj, Eigen::Vector3d(j[4], j[5], j[6]), j[7], j[8], M_,
-            toEigen(direction_)
+            c, axis, length, diameter, M_, toEigen(direction_)
         )
     )
     {
-        sources.push_back(pole);
-        if (wallImages_)
+        if (real)
         {
-            fiberCore::magneticCharges::addWallImages
+            sources.push_back
             (
-                pole, cloud_.box().zMin(), cloud_.box().zMax(),
-                reflections_, sources
+                {{pole.position - c, pole.charge}, fiberCore::vector3::Zero()}
             );
         }
-    }
-    for (fiberCore::magneticPole& source : sources)
-    {
-        source.position -= cj;
+        if (!wallImages_)
+        {
+            continue;
+        }
+        std::vector<fiberCore::magneticPole> poleImages;
+        fiberCore::magneticCharges::addWallImages
+        (
+            pole, zMin, zMax, reflections_, poleImages
+        );
+        for (std::size_t k = 0; k < poleImages.size(); ++k)
+        {
+            sources.push_back
+            (
+                {
+                    {poleImages[k].position - c, poleImages[k].charge},
+                    centres[k].position - c
+                }
+            );
+        }
     }
     return sources;
 }
 
 
-Foam::FixedList<Foam::vector, 2>
+Foam::magneticModels::magneticChargeModel::poleAction
 Foam::magneticModels::magneticChargeModel::poleForces
 (
     const fiberParticle& p,
     const bool useCutoff
 ) const
 {
-    const Eigen::Vector3d ci(toEigen(p.position()));
+    const fiberCore::vector3 ci(toEigen(p.position()));
     const vector& L = cloud_.box().L();
     const auto poles = fiberCore::magneticCharges::poles
     (
@@ -111,21 +140,36 @@ Foam::magneticModels::magneticChargeModel::poleForces
         toEigen(direction_)
     );
 
-    Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
-    auto addFiber = [&](const label j, const Eigen::Vector3d& cj)
+    // Each source's force on both poles, and its virial with half the
+    // separation of the centres: a pair of fibers, or a fiber and an
+    // image fiber of the wall, shares it
+    fiberCore::vector3 F(fiberCore::vector3::Zero());
+    fiberCore::vector3 T(fiberCore::vector3::Zero());
+    fiberCore::tensor3 W(fiberCore::tensor3::Zero());
+    auto addSources = [&]
+    (
+        const std::vector<chargeSource>& sources,
+        const fiberCore::vector3& c
+    )
     {
-        for (const fiberCore::magneticPole& a : poles)
+        for (const chargeSource& b : sources)
         {
-            Eigen::Vector3d Fa = Eigen::Vector3d::Zero();
-            for (const fiberCore::magneticPole& b : sources_[j])
+            const fiberCore::magneticPole charge
             {
-                Fa += fiberCore::magneticCharges::coulomb
+                c + b.pole.position, b.pole.charge
+            };
+            fiberCore::vector3 Fb(fiberCore::vector3::Zero());
+            for (const fiberCore::magneticPole& a : poles)
+            {
+                const fiberCore::vector3 Fab
                 (
-                    a, fiberCore::magneticPole{cj + b.position, b.charge}
+                    fiberCore::magneticCharges::coulomb(a, charge)
                 );
+                Fb += Fab;
+                T += (a.position - ci).cross(Fab);
             }
-            F += Fa;
-            T += (a.position - ci).cross(Fa);
+            F += Fb;
+            W += fiberCore::pairVirial(0.5*(ci - c - b.owner), Fb);
         }
     };
     auto minimumImage = [&](const label j)
@@ -147,7 +191,7 @@ Foam::magneticModels::magneticChargeModel::poleForces
             const Eigen::Vector3d d(minimumImage(j));
             if (label(fibers_[j][0]) != p.id() && d.norm() <= cutoff_)
             {
-                addFiber(j, ci + d);
+                addSources(sources_[j], ci + d);
             }
         }
     }
@@ -171,7 +215,7 @@ Foam::magneticModels::magneticChargeModel::poleForces
                      && (cutoff == 0 || dn.norm() <= cutoff)
                     )
                     {
-                        addFiber(j, ci + dn);
+                        addSources(sources_[j], ci + dn);
                     }
                 }
             }
@@ -181,19 +225,14 @@ Foam::magneticModels::magneticChargeModel::poleForces
     // The fiber's own wall images (its real poles excluded)
     if (wallImages_)
     {
-        std::vector<fiberCore::magneticPole> own;
-        for (const fiberCore::magneticPole& pole : poles)
-        {
-            fiberCore::magneticCharges::addWallImages
-            (
-                pole, cloud_.box().zMin(), cloud_.box().zMax(), reflections_,
-                own
-            );
-        }
-        fiberCore::magneticCharges::addForceAndTorque(poles, ci, own, F, T);
+        addSources
+        (
+            sourcesOf(ci, toEigen(p.axis()), p.length(), p.diameter(), false),
+            ci
+        );
     }
 
-    return FixedList<vector, 2>({toFoam(F), toFoam(T)});
+    return poleAction{toFoam(F), toFoam(T), W + fiberCore::coupleStress(T)};
 }
 
 
@@ -265,7 +304,14 @@ void Foam::magneticModels::magneticChargeModel::update()
     sources_.clear();
     for (const FixedList<scalar, 9>& j : fibers_)
     {
-        sources_.push_back(sourcesOf(j));
+        sources_.push_back
+        (
+            sourcesOf
+            (
+                fiberCore::vector3(j[1], j[2], j[3]),
+                fiberCore::vector3(j[4], j[5], j[6]), j[7], j[8], true
+            )
+        );
     }
 
     const vector& L = cloud_.box().L();
@@ -296,8 +342,8 @@ void Foam::magneticModels::magneticChargeModel::update()
         forces_.insert(p.id(), poleForces(p, true));
         if (checkCutoff_ && cutoff_ > 0)
         {
-            const vector direct(poleForces(p, false)[0]);
-            error = max(error, mag(forces_[p.id()][0] - direct));
+            const vector direct(poleForces(p, false).force);
+            error = max(error, mag(forces_[p.id()].force - direct));
             scale = max(scale, mag(direct));
         }
     }
@@ -345,9 +391,9 @@ void Foam::magneticModels::magneticChargeModel::addTo
     fiberCore::fiberMotionSystem& system
 ) const
 {
-    const FixedList<vector, 2>& FT = forces_[p.id()];
-    system.addForce(toEigen(FT[0]));
-    system.addTorque(toEigen(FT[1]));
+    const poleAction& action = forces_[p.id()];
+    system.addForce(toEigen(action.force));
+    system.addTorque(toEigen(action.torque));
     if (fieldTorque_)
     {
         fiberCore::magneticCharges::addFieldTorque
@@ -356,6 +402,49 @@ void Foam::magneticModels::magneticChargeModel::addTo
             toEigen(direction_)
         );
     }
+}
+
+
+fiberCore::vector3
+Foam::magneticModels::magneticChargeModel::fieldTorque
+(
+    const fiberParticle& p,
+    const fiberCore::vector3& axis
+) const
+{
+    if (!fieldTorque_)
+    {
+        return fiberCore::vector3::Zero();
+    }
+    return fiberCore::magneticCharges::fieldTorque
+    (
+        axis, p.length(), p.diameter(), M_, H0_, toEigen(direction_)
+    );
+}
+
+
+fiberCore::vector3 Foam::magneticModels::magneticChargeModel::moment
+(
+    const fiberParticle& p
+) const
+{
+    // Charges +-q at the ends, q = M S (z.e_H)
+    const auto poles = fiberCore::magneticCharges::poles
+    (
+        fiberCore::vector3::Zero(), toEigen(p.axis()), p.length(),
+        p.diameter(), M_, toEigen(direction_)
+    );
+    return poles[0].charge*(poles[0].position - poles[1].position);
+}
+
+
+fiberCore::tensor3
+Foam::magneticModels::magneticChargeModel::pairStress
+(
+    const fiberParticle& p
+) const
+{
+    return forces_[p.id()].stress;
 }
 
 

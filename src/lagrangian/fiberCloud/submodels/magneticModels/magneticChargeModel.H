@@ -68,6 +68,24 @@ class magneticChargeModel
 :
     public magneticModel
 {
+    //- A charge of a fiber or of its wall image, and the centre of the
+    //  body (fiber or image) that carries it, relative to the fiber's centre
+    struct chargeSource
+    {
+        fiberCore::magneticPole pole;
+        fiberCore::vector3 owner;
+    };
+
+    //- The pole forces' action on a fiber: force, torque about its centre
+    //  and its share of the particle stress
+    struct poleAction
+    {
+        vector force;
+        vector torque;
+        fiberCore::tensor3 stress;
+    };
+
+
     // Private Data
 
         scalar H0_;
@@ -83,14 +101,14 @@ class magneticChargeModel
         //- Every fiber: id, centre, axis, length, diameter
         List<FixedList<scalar, 9>> fibers_;
 
-        //- Every fiber's poles and their wall images, relative to its centre
-        std::vector<std::vector<fiberCore::magneticPole>> sources_;
+        //- Every fiber's poles and their wall images
+        std::vector<std::vector<chargeSource>> sources_;
 
         //- Cell list over all fibers, for a cut-off below half the box
         autoPtr<fiberCore::periodicBins> bins_;
 
         //- The pole forces and torques on the local fibers, by id
-        HashTable<FixedList<vector, 2>, label, Hash<label>> forces_;
+        HashTable<poleAction, label, Hash<label>> forces_;
 
 
     // Private Member Functions
@@ -98,15 +116,20 @@ class magneticChargeModel
         //- Read the magnetisation law and evaluate it at H0
         scalar readMagnetisation(const dictionary& dict) const;
 
-        //- Fiber j's poles and their wall images, relative to its centre
-        std::vector<fiberCore::magneticPole> sourcesOf
+        //- The charges of a fiber (centre c, axis, length, diameter): its
+        //  poles if real, and with wall images their images, relative to c
+        std::vector<chargeSource> sourcesOf
         (
-            const FixedList<scalar, 9>& j
+            const fiberCore::vector3& c,
+            const fiberCore::vector3& axis,
+            const scalar length,
+            const scalar diameter,
+            const bool real
         ) const;
 
-        //- Force and torque on a local fiber from all sources (within the
-        //  cut-off, if asked)
-        FixedList<vector, 2> poleForces
+        //- Action on a local fiber of all sources (within the cut-off, if
+        //  asked)
+        poleAction poleForces
         (
             const fiberParticle& p,
             const bool useCutoff
@@ -142,6 +165,16 @@ public:
             const fiberCore::axisLinearisation& axisMotion,
             fiberCore::fiberMotionSystem& system
         ) const;
+
+        virtual fiberCore::vector3 fieldTorque
+        (
+            const fiberParticle& p,
+            const fiberCore::vector3& axis
+        ) const;
+
+        virtual fiberCore::vector3 moment(const fiberParticle& p) const;
+
+        virtual fiberCore::tensor3 pairStress(const fiberParticle& p) const;
 };
 
 

@@ -107,6 +107,25 @@ public:
             const fiberCore::axisLinearisation& axisMotion,
             fiberCore::fiberMotionSystem& system
         ) const = 0;
+
+        //- The field's torque on a fiber at an axis
+        virtual fiberCore::vector3 fieldTorque
+        (
+            const fiberParticle& p,
+            const fiberCore::vector3& axis
+        ) const = 0;
+
+        //- A fiber's magnetic moment [A m^2]
+        virtual fiberCore::vector3 moment(const fiberParticle& p) const = 0;
+
+        //- The fiber's share of the particle stress of the pole-pole
+        //  forces: their virial over the centres' separations (those of
+        //  the partners' periodic and wall images) and the couple of
+        //  their torque about the centre
+        virtual fiberCore::tensor3 pairStress
+        (
+            const fiberParticle& p
+        ) const = 0;
 };
 
 

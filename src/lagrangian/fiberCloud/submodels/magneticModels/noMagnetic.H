@@ -70,6 +70,25 @@ public:
             fiberCore::fiberMotionSystem&
         ) const
         {}
+
+        virtual fiberCore::vector3 fieldTorque
+        (
+            const fiberParticle&,
+            const fiberCore::vector3&
+        ) const
+        {
+            return fiberCore::vector3::Zero();
+        }
+
+        virtual fiberCore::vector3 moment(const fiberParticle&) const
+        {
+            return fiberCore::vector3::Zero();
+        }
+
+        virtual fiberCore::tensor3 pairStress(const fiberParticle&) const
+        {
+            return fiberCore::tensor3::Zero();
+        }
 };
 
 

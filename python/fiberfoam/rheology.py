@@ -1,0 +1,139 @@
+"""The suspension's stress from postProcessing/<cloud>/<t0>/stress.dat.
+
+The cloud writes, each step, the particle stress per unit box volume by
+contribution (fiberStress.H), the fluid's Sigma_xz, Sigma_yz on each wall,
+<pp> and the mean magnetisation. From them, for the steady state:
+
+    bulk:  eta_eff/eta = 1 + <total_xz>/(eta gammaDot)
+    walls: eta_eff/eta = <wall_xz>/(eta gammaDot), bottom and top
+    N1 = <total_xx - total_zz>, N2 = <total_zz - total_yy>
+
+(flow x, gradient z, vorticity y; the Newtonian fluid has no normal-stress
+differences). Each mean has an error bar from block averages: blocks of at
+least three correlation times (the integrated autocorrelation time of the
+series), at least ten blocks.
+"""
+
+import glob
+import os
+import re
+
+import numpy as np
+
+
+def read_stress(path):
+    """Columns of a stress.dat (or of every stress.dat of a case, in time
+    order, restarts appended): a dict of arrays keyed by the header, and
+    the fluid viscosity eta from the header."""
+    if os.path.isdir(path):
+        files = sorted(
+            glob.glob(os.path.join(path, "postProcessing", "*", "*",
+                                   "stress.dat")),
+            key=lambda f: float(os.path.basename(os.path.dirname(f))))
+        if not files:
+            raise FileNotFoundError(f"no postProcessing/*/*/stress.dat in "
+                                    f"{path}")
+    else:
+        files = [path]
+    names, eta, blocks = None, None, []
+    for f in files:
+        with open(f) as stream:
+            for line in stream:
+                if not line.startswith("#"):
+                    break
+                found = re.search(r"eta ([-+.0-9eE]+) Pa s", line)
+                if found:
+                    eta = float(found.group(1))
+                if line.startswith("# t "):
+                    names = line[1:].split()
+        data = np.loadtxt(f, comments="#", ndmin=2)
+        if data.size:
+            blocks.append(data)
+    if names is None or eta is None:
+        raise ValueError(f"{files[0]}: not a stress.dat (no header)")
+    data = np.vstack(blocks)
+    # A restart repeats no step: keep the last row written for each time
+    reverse = data[::-1]
+    _, last = np.unique(reverse[:, 0], return_index=True)
+    data = reverse[last]
+    columns = {name: data[:, i] for i, name in enumerate(names)}
+    return columns, eta
+
+
+def correlation_time(x, dt):
+    """Integrated autocorrelation time of a series sampled every dt: dt
+    (1/2 + sum of the autocorrelation up to its first zero crossing)."""
+    x = np.asarray(x, float) - np.mean(x)
+    n = x.size
+    if n < 4 or not np.any(x):
+        return dt
+    spectrum = np.fft.rfft(x, 2 * n)
+    acf = np.fft.irfft(spectrum * np.conj(spectrum))[:n]
+    acf /= acf[0]
+    first = np.argmax(acf <= 0) if np.any(acf <= 0) else n
+    return dt * (0.5 + acf[1:first].sum())
+
+
+def block_mean(x, dt):
+    """Mean, its standard error from block averages, and the correlation
+    time found."""
+    x = np.asarray(x, float)
+    tau = correlation_time(x, dt)
+    length = max(1, int(np.ceil(3 * tau / dt)))
+    blocks = x.size // length
+    if blocks < 10:
+        length = max(1, x.size // 10)
+        blocks = x.size // length
+    means = x[:blocks * length].reshape(blocks, length).mean(axis=1)
+    error = means.std(ddof=1) / np.sqrt(blocks) if blocks > 1 else np.inf
+    return x.mean(), error, tau
+
+
+def steady_viscosity(path, start=None):
+    """Steady-state measures from the rows at t >= start (default: the
+    second half of the run): a dict of (mean, error) for 'bulk',
+    'wallBottom', 'wallTop' (eta_eff/eta), 'N1', 'N2' (over eta gammaDot),
+    and 'tau' (the largest correlation time found), 't' (the window)."""
+    c, eta = read_stress(path)
+    t = c["t"]
+    if start is None:
+        start = t[0] + 0.5 * (t[-1] - t[0])
+    keep = t >= start
+    if keep.sum() < 20:
+        raise ValueError(f"only {keep.sum()} steps after t = {start:g}: run "
+                         "longer or start earlier")
+    dt = np.median(np.diff(t[keep]))
+    scale = eta * c["gammaDot"][keep]
+    series = {
+        "bulk": 1 + c["total_xz"][keep] / scale,
+        "wallBottom": c["wallBottom_xz"][keep] / scale,
+        "wallTop": c["wallTop_xz"][keep] / scale,
+        "N1": (c["total_xx"][keep] - c["total_zz"][keep]) / scale,
+        "N2": (c["total_zz"][keep] - c["total_yy"][keep]) / scale,
+    }
+    result, tau = {}, 0
+    for name, x in series.items():
+        mean, error, tau_x = block_mean(x, dt)
+        result[name] = (mean, error)
+        tau = max(tau, tau_x)
+    result["tau"] = tau
+    result["t"] = (t[keep][0], t[keep][-1])
+    return result
+
+
+def report(result):
+    """Lines a person reads: each measure with its error bar."""
+    t0, t1 = result["t"]
+    lines = [f"steady state t = {t0:g} ... {t1:g} s, correlation time "
+             f"{result['tau']:.3g} s"]
+    labels = {
+        "bulk": "eta_eff/eta from the bulk stress  ",
+        "wallBottom": "eta_eff/eta from the still wall   ",
+        "wallTop": "eta_eff/eta from the moving wall  ",
+        "N1": "N1/(eta gammaDot) (particle)      ",
+        "N2": "N2/(eta gammaDot) (particle)      ",
+    }
+    for name, label in labels.items():
+        mean, error = result[name]
+        lines.append(f"{label} {mean:.6g} +- {error:.2g}")
+    return lines
