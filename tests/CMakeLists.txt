@@ -69,6 +69,15 @@ add_test(NAME tutorial.forcedBox
          WORKING_DIRECTORY ${FIBERFOAM_DIR}/tutorials/vorticityPotentialFoam/forcedBox)
 set_tests_properties(tutorial.forcedBox PROPERTIES LABELS tutorial TIMEOUT 900)
 
+# The main job: the field on and off, both runs at once; its summary checks
+# that chains form, the field thickens the suspension and the walls measure
+# the bulk's viscosity
+add_test(NAME tutorial.magnetorheology
+         COMMAND bash -c ". ../../../etc/bashrc && ./Allclean && ./Allrun -check"
+         WORKING_DIRECTORY ${FIBERFOAM_DIR}/tutorials/fiberFoam/magnetorheology)
+set_tests_properties(tutorial.magnetorheology PROPERTIES LABELS tutorial
+    TIMEOUT 900)
+
 # OpenFOAM-level tests (tests/cases): each script runs a solver on a case
 # (tests/cases/fiberBox for the fiber cloud) and asserts physics, exact
 # agreement or a refusal with its reason

@@ -74,7 +74,7 @@ fiberCore::contactRecord addContact
 
     fiberCore::contactRecord record
     {
-        false, d, n, vector3::Zero(), 0, 0, r, vOther, virialArm
+        false, d, n, vector3::Zero(), 0, 0, r, vOther, 0, virialArm
     };
     if (d > std::max(p.roughness, p.outerGap))
     {
@@ -208,8 +208,7 @@ void fiberCore::addWallContacts
 (
     fiberMotionSystem& system,
     const bodyState& i,
-    const double zMin,
-    const double zMax,
+    const wallPair& walls,
     const contactParameters& parameters,
     std::vector<contactRecord>& records
 )
@@ -225,9 +224,9 @@ void fiberCore::addWallContacts
     for (const double s : {-0.5*i.length, 0.5*i.length})
     {
         const vector3 end = i.centre + s*i.axis;
-        for (const double wall : {zMin, zMax})
+        for (const int side : {-1, 1})
         {
-            const double side = wall == zMin ? -1 : 1;
+            const double wall = side < 0 ? walls.zMin : walls.zMax;
             const double d = side*(wall - end(2)) - a;
             const vector3 lever(s*i.axis + vector3(0, 0, side*a));
             const double lubrication = d < parameters.outerGap
@@ -245,9 +244,11 @@ void fiberCore::addWallContacts
                 addContact
                 (
                     system, i, d, vector3(0, 0, side), lever,
-                    vector3::Zero(), lubrication, -lever, parameters
+                    side < 0 ? walls.uMin : walls.uMax, lubrication, -lever,
+                    parameters
                 )
             );
+            records.back().wall = side;
         }
     }
 }

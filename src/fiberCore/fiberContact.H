@@ -91,6 +91,9 @@ struct contactRecord
     vector3 lever;
     vector3 otherVelocity;
 
+    //- The wall touched: -1 the bottom, 1 the top, 0 none (a fiber)
+    int wall;
+
     //- The fiber's share of the separation in the interaction virial:
     //  half the centres' separation x_i - x_j from the other fiber, or the
     //  whole distance x_i - y from the contact point y on a wall
@@ -140,14 +143,24 @@ contactRecord addFiberContact
 );
 
 
-//- Add fiber i's contacts with the wall planes z = zMin and z = zMax at
-//  both of its ends; appends their records
+//- The shear box's walls: the planes z = zMin and z = zMax, moving at
+//  uMin and uMax (along the planes)
+struct wallPair
+{
+    double zMin;
+    double zMax;
+    vector3 uMin;
+    vector3 uMax;
+};
+
+
+//- Add fiber i's contacts with the walls at both of its ends; appends
+//  their records
 void addWallContacts
 (
     fiberMotionSystem& system,
     const bodyState& i,
-    double zMin,
-    double zMax,
+    const wallPair& walls,
     const contactParameters& parameters,
     std::vector<contactRecord>& records
 );

@@ -6,11 +6,15 @@ Each case changes one thing in tests/cases/fiberBox, runs fiberFoam, and
 requires a non-zero exit and the expected words in its output. A fiber
 made invalid in a written cloud (restarted from it) must stop with an
 OpenFOAM fatal error naming the fiber, the time and the quantity, not an
-uncaught exception of the physics kernels.
+uncaught exception of the physics kernels; a restart from a written time
+whose fibers have another size than fibers/length and diameter stops
+before that, naming the keywords.
 """
 
 import os
 import re
+import shutil
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
@@ -73,13 +77,17 @@ def changes(*steps):
     return lambda case: [step(case) for step in steps]
 
 
-def restarted_with_diameter(value, index=3):
-    """Run to 0.1 s, give fiber index of the written cloud the diameter
-    value, and restart from there."""
+def given_with_diameter(value, index=3):
+    """Run to 0.1 s, give its cloud to the case's start (0/lagrangian) with
+    fiber index's diameter set to value, and run again from the start (a
+    restart from a written time refuses fibers of another size)."""
     def change(case):
         set_entry(case, "controlDict", "endTime", 0.1)
         run(case, "fiberFoam")
-        path = os.path.join(case, "0.1/lagrangian/fiberCloud/diameter")
+        shutil.move(os.path.join(case, "0.1", "lagrangian"),
+                    os.path.join(case, "0", "lagrangian"))
+        shutil.rmtree(os.path.join(case, "0.1"))
+        path = os.path.join(case, "0/lagrangian/fiberCloud/diameter")
         with open(path) as f:
             text = f.read()
         n, D = re.search(r"^(\d+)\{(.*)\}$", text, re.M).groups()
@@ -89,6 +97,22 @@ def restarted_with_diameter(value, index=3):
             f.write(text.replace(f"{n}{{{D}}}", f"{n}({' '.join(values)})"))
         set_entry(case, "controlDict", "endTime", 0.2)
     return change
+
+
+def restarted_with_length(value):
+    """Run to 0.1 s, change fibers/length in the dictionary, and restart
+    from there."""
+    def change(case):
+        set_entry(case, "controlDict", "endTime", 0.1)
+        run(case, "fiberFoam")
+        set_entry(case, PROPERTIES, "fibers/length", value)
+        set_entry(case, "controlDict", "endTime", 0.2)
+    return change
+
+
+MAGNETIC = ("{{ type magneticCharges; H0 1000; direction (0 0 1); "
+            "magnetisation {{ type constant; M {}; }} fieldTorque true; "
+            "periodicShells 0; wallImages false; }}")
 
 
 CASES = [
@@ -145,11 +169,28 @@ CASES = [
              setting("CrossPowerLawCoeffs", "{ nu0 1e-3; nuInf 1e-4; "
                      "m 1; n 0.5; }", "constant/transportProperties")),
      ["transportModel CrossPowerLaw", "transportModel Newtonian"]),
-    ("restart: a fiber's l/D below 3", restarted_with_diameter(5e-5),
-     ["FOAM FATAL ERROR", "fiber 3 at time 0.105", "l/D >= 3", "l/D = 2"]),
-    ("restart: a fiber's diameter negative", restarted_with_diameter(-1e-5),
-     ["FOAM FATAL ERROR", "fiber 3 at time 0.105", "diameter",
+    ("given: a fiber's l/D below 3", given_with_diameter(5e-5),
+     ["FOAM FATAL ERROR", "fiber 3 at time 0.005", "l/D >= 3", "l/D = 2"]),
+    ("given: a fiber's diameter negative", given_with_diameter(-1e-5),
+     ["FOAM FATAL ERROR", "fiber 3 at time 0.005", "diameter",
       "positive"]),
+    ("restart: fibers/length changed", restarted_with_length(1.2e-4),
+     ["fibers/length 0.00012", "cannot change at a restart"]),
+    ("maxSubCycles 0", setting("maxSubCycles", 0),
+     ["maxSubCycles 0", "at least 1"]),
+    ("a negative constant magnetisation", setting("magnetic",
+                                                  MAGNETIC.format(-5)),
+     ["M -5", "must not be negative"]),
+    ("roughness as large as the fiber radius",
+     setting("contact", "{ type roughContact; roughness 5e-6; friction 0.3; "
+             "frictionLaw coulomb; lubrication none; outerGap 0; "
+             "referenceVelocity 1e-5; }"),
+     ["roughness 5", "must stay below the fiber radius"]),
+    ("history of a fiber not in the cloud", setting("history/fibers",
+                                                    "(0 99)"),
+     ["fibers: 99 are not in the cloud", "ids 0 to 5"]),
+    ("one cell across the gap", box(nz=1), ["1 cell across the gap",
+                                            "nz >= 2"]),
 ]
 
 
@@ -160,7 +201,19 @@ def main():
                          os.path.join(HERE, "runs", f"badInput{index}"))
         change(case)
         failures += not check_refused(name, case, words)
-    print(f"{len(CASES) - failures} passed, {failures} failed")
+
+    # A submodel given by its type alone is that submodel, not an error
+    case = make_case(os.path.join(HERE, "fiberBox"),
+                     os.path.join(HERE, "runs", "submodelWord"),
+                     [(PROPERTIES, "contact", "none"),
+                      (PROPERTIES, "magnetic", "none"),
+                      ("controlDict", "endTime", 0.01)])
+    ran = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
+                         text=True).returncode == 0
+    failures += not ran
+    print(f"'contact none;' and 'magnetic none;' as words: "
+          f"{'PASS' if ran else 'FAIL'}")
+    print(f"{len(CASES) + 1 - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

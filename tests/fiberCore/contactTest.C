@@ -183,7 +183,11 @@ TEST(fiberContact, wallFrictionActsOnTheFiberSurface)
         fiberMotionSystem system;
         system.addInertia(shape, i.axis, i.v, i.omega, 1e-5);
         std::vector<contactRecord> records;
-        addWallContacts(system, i, zMin, zMax, p, records);
+        addWallContacts
+        (
+            system, i, {zMin, zMax, vector3::Zero(), vector3::Zero()}, p,
+            records
+        );
         int touching = 0;
         for (const contactRecord& r : records)
         {
@@ -425,7 +429,10 @@ TEST(fiberContact, wallStressIsTheForceMomentAboutTheContactPoint)
     p.outerGap = 0;
     fiberMotionSystem system;
     std::vector<contactRecord> records;
-    addWallContacts(system, i, 0, 1e-3, p, records);
+    addWallContacts
+    (
+        system, i, {0, 1e-3, vector3::Zero(), vector3::Zero()}, p, records
+    );
     tensor3 S = tensor3::Zero();
     double Fz = 0;
     for (const contactRecord& r : records)
@@ -438,4 +445,42 @@ TEST(fiberContact, wallStressIsTheForceMomentAboutTheContactPoint)
     EXPECT_LT((S - S.transpose()).norm(), 1e-12*Fz*a);
     S(2, 2) = 0;
     EXPECT_LT(S.norm(), 1e-12*Fz*a);
+}
+
+TEST(fiberContact, aMovingWallDragsByItsOwnVelocity)
+{
+    // A fiber pressed on the top wall, which moves at U e_x: moving with
+    // the wall it feels no friction, at rest it is dragged along +x (and
+    // on a still bottom wall, at rest, it is not)
+    const double a = 0.5e-5, U = 1e-3, zMax = 1e-3;
+    contactParameters p = parameters(1e-6);
+    p.outerGap = 0;
+    const wallPair walls{0, zMax, vector3::Zero(), vector3(U, 0, 0)};
+    bodyState i = fiber
+    (
+        vector3(0, 0, zMax - (a - 0.5*roughness)), vector3(0, 1, 0)
+    );
+    for (const double speed : {U, 0.0})
+    {
+        i.v = vector3(speed, 0, 0);
+        fiberMotionSystem system;
+        std::vector<contactRecord> records;
+        addWallContacts(system, i, walls, p, records);
+        vector3 F = vector3::Zero();
+        int top = 0;
+        for (const contactRecord& r : records)
+        {
+            F += contactForce(r, i.v, i.omega);
+            top += r.wall == 1 && r.normalForce.norm() > 0;
+        }
+        EXPECT_EQ(top, 2);
+        if (speed == U)
+        {
+            EXPECT_NEAR(F.x(), 0, 1e-12*F.norm());
+        }
+        else
+        {
+            EXPECT_GT(F.x(), 0.1*F.norm());
+        }
+    }
 }

@@ -17,54 +17,28 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.chains import chain_statistics, read_frames  # noqa: E402
 from fiberfoam.foamFields import read_dictionary_scalars  # noqa: E402
-from fiberfoam.jeffery import read_history  # noqa: E402
 
 box = read_dictionary_scalars("system/caseParameters")
 fibers = read_dictionary_scalars("constant/fiberCloudProperties")
 L = np.array([box["Lx"], box["Ly"]])
 l, D = fibers["length"], fibers["diameter"]
 
-h = read_history("postProcessing/fiberCloud/0/fiberHistory.dat")
-n = int(np.sum(h["t"] == h["t"][0]))
-times = h["t"].reshape(-1, n)[:, 0]
-centre = np.stack([h["x"], h["y"], h["z"]], axis=1).reshape(-1, n, 3)
-axis = np.stack([h["axis_x"], h["axis_y"], h["axis_z"]],
-                axis=1).reshape(-1, n, 3)
-
-
-def clusters(c, a):
-    """Sizes of the end-to-end clusters (union-find over bonds)."""
-    ends = np.concatenate([c + 0.5 * l * a, c - 0.5 * l * a])   # 2n ends
-    parent = list(range(n))
-
-    def root(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    d = ends[:, None, :] - ends[None, :, :]
-    d[..., :2] -= L * np.round(d[..., :2] / L)
-    near = np.linalg.norm(d, axis=2) < 1.5 * D
-    for p, q in zip(*np.nonzero(np.triu(near, 1))):
-        i, j = p % n, q % n
-        if i != j:
-            parent[root(i)] = root(j)
-    roots = [root(i) for i in range(n)]
-    return np.bincount(np.unique(roots, return_inverse=True)[1])
-
+times, centre, axis = read_frames(
+    "postProcessing/fiberCloud/0/fiberHistory.dat")
+n = centre.shape[1]
 
 alignment, chains, largest, chained = [], [], [], []
 print(f"magneticChains: {n} fibers, l = {l:g} m, D = {D:g} m")
 print(f"{'t [s]':>7} {'mean |z.e_H|':>13} {'chains':>7} {'largest':>8} "
       f"{'in chains':>10}")
 for k, t in enumerate(times):
-    sizes = clusters(centre[k], axis[k])
+    stats = chain_statistics(centre[k], axis[k], l, D, L)
     alignment.append(np.abs(axis[k][:, 2]).mean())
-    chains.append(int(np.sum(sizes > 1)))
-    largest.append(int(sizes.max()))
-    chained.append(sizes[sizes > 1].sum() / n)
+    chains.append(stats["chains"])
+    largest.append(stats["largest"])
+    chained.append(stats["share"])
     if k % max(1, len(times) // 10) == 0 or k == len(times) - 1:
         print(f"{t:7.2f} {alignment[-1]:13.3f} {chains[-1]:7d} "
               f"{largest[-1]:8d} {chained[-1]:10.0%}")

@@ -197,9 +197,10 @@ void Foam::fiberCloud::checkFitsBox(const label n) const
 }
 
 
-Foam::scalar Foam::fiberCloud::wallShearRate() const
+Foam::FixedList<Foam::vector, 2> Foam::fiberCloud::meanWallVelocities() const
 {
-    scalar Ubottom = 0, Utop = 0, Abottom = 0, Atop = 0;
+    FixedList<vector, 2> U(Zero);
+    FixedList<scalar, 2> area(Zero);
     forAll(mesh_.boundary(), patchi)
     {
         if (!isA<wallPolyPatch>(mesh_.boundaryMesh()[patchi]))
@@ -207,22 +208,22 @@ Foam::scalar Foam::fiberCloud::wallShearRate() const
             continue;
         }
         const scalarField& A = mesh_.magSf().boundaryField()[patchi];
-        const scalarField Ux(U_.boundaryField()[patchi].component(0));
+        const vectorField& Uw = U_.boundaryField()[patchi];
         const scalarField zf(mesh_.Cf().boundaryField()[patchi].component(2));
         forAll(A, facei)
         {
-            const bool isTop = zf[facei] > 0.5*(box_.zMin() + box_.zMax());
-            (isTop ? Utop : Ubottom) += A[facei]*Ux[facei];
-            (isTop ? Atop : Abottom) += A[facei];
+            const label top = zf[facei] > 0.5*(box_.zMin() + box_.zMax());
+            U[top] += A[facei]*Uw[facei];
+            area[top] += A[facei];
         }
     }
-    reduce(Ubottom, sumOp<scalar>());
-    reduce(Utop, sumOp<scalar>());
-    reduce(Abottom, sumOp<scalar>());
-    reduce(Atop, sumOp<scalar>());
-    return
-        mag(Utop/max(Atop, VSMALL) - Ubottom/max(Abottom, VSMALL))/box_.L().z();
-
+    forAll(U, wall)
+    {
+        reduce(U[wall], sumOp<vector>());
+        reduce(area[wall], sumOp<scalar>());
+        U[wall] /= max(area[wall], VSMALL);
+    }
+    return U;
 }
 
 
@@ -279,6 +280,26 @@ void Foam::fiberCloud::readWrittenFibers()
 
     fiberParticle::readFields(*this);
     Info<< "Read " << nRead << " fibers" << endl;
+
+    // The contacts and the charges take the fibers' size from the
+    // dictionary: it must be the size they were written with
+    label changed = 0;
+    for (const fiberParticle& p : *this)
+    {
+        changed +=
+            mag(p.length() - length_) > 1e-9*length_
+         || mag(p.diameter() - diameter_) > 1e-9*diameter_;
+    }
+    if (returnReduce(changed, sumOp<label>()))
+    {
+        FatalIOErrorInFunction(dict_.subDict("fibers"))
+            << returnReduce(changed, sumOp<label>()) << " of the " << nRead
+            << " fibers written at time " << timeName << " have another"
+            << " length or diameter than fibers/length " << length_
+            << " and fibers/diameter " << diameter_ << ": the size cannot"
+            << " change at a restart; set the written size, or start a new"
+            << " case" << exit(FatalIOError);
+    }
 }
 
 
@@ -398,16 +419,21 @@ void Foam::fiberCloud::addStress
         ),
         weight
     );
-    stress_->add(part::contacts, toFoam(contact_->stress(v, omega)), weight);
+    const contactAction contacts(contact_->action(v, omega));
+    stress_->add(part::contacts, toFoam(contacts.stress), weight);
+    stress_->addWallForces(contacts.wallForces, weight);
+    stress_->addPairForce(contacts.pairForce, weight);
+    stress_->addWallForces(magnetic_->wallForces(p), weight);
     stress_->add(part::magnetic, toFoam(magnetic_->pairStress(p)), weight);
     if (particleInertia_)
     {
-        // Off the walls' shear flow (the bottom wall is still)
+        // Off the walls' shear flow
+        const scalar height = (p.position().z() - box_.zMin())/box_.L().z();
         const fiberCore::vector3 vOff
         (
-            v - fiberCore::vector3
+            v - toEigen
             (
-                shearRate_*(p.position().z() - box_.zMin()), 0, 0
+                (1 - height)*wallVelocities_[0] + height*wallVelocities_[1]
             )
         );
         const fiberCore::tensor3 reynolds(vOff*vOff.transpose());
@@ -509,7 +535,10 @@ void Foam::fiberCloud::evolveFiber
     forceOnFibers_ += weight*toFoam(Fh);
     torqueOnFibers_ += weight*((centre ^ toFoam(Fh)) + toFoam(Th));
 
-    addStress(p, shape, S, z0, zLaw, v, omega, lever, weight);
+    if (stress_.valid())
+    {
+        addStress(p, shape, S, z0, zLaw, v, omega, lever, weight);
+    }
 
     const fiberCore::vector3 w(flow.u - v);
     slip += w.norm();
@@ -571,6 +600,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     ),
     box_(mesh_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
+    wallVelocities_(Zero),
     shearRate_(0),
     state_
     (
@@ -594,7 +624,15 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     torqueOnFibers_(Zero)
 {
     readFluidProperties();
-    shearRate_ = wallShearRate();
+    if (maxSubCycles_ < 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "maxSubCycles " << maxSubCycles_ << " must be at least 1 (the"
+            << " most cloud sub-steps per fluid step)" << exit(FatalIOError);
+    }
+    wallVelocities_ = meanWallVelocities();
+    shearRate_ =
+        mag(wallVelocities_[1].x() - wallVelocities_[0].x())/box_.L().z();
 
     try
     {
@@ -604,6 +642,26 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     {
         FatalIOErrorInFunction(dict_.subDict("fibers"))
             << e.what() << exit(FatalIOError);
+    }
+
+    // A submodel given by its type alone ('contact none;') is the
+    // dictionary { type none; }
+    for
+    (
+        const word& name
+      : wordList
+        ({
+            "initialFibers", "sampling", "hydrodynamics", "bodyForce",
+            "coupling", "magnetic", "contact"
+        })
+    )
+    {
+        if (dict_.found(name) && !dict_.isDict(name))
+        {
+            dictionary submodel;
+            submodel.add("type", dict_.get<word>(name));
+            dict_.set(name, submodel);
+        }
     }
 
     Info<< "Fiber cloud " << cloudName << " submodels:" << endl;
@@ -651,7 +709,10 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     {
         history_.reset(new fiberHistory(dict_.subDict("history"), *this));
     }
-    stress_.reset(new fiberStress(*this));
+    if (dict_.getOrDefault<bool>("writeStress", true))
+    {
+        stress_.reset(new fiberStress(*this));
+    }
 
     printScene();
 }
@@ -696,7 +757,10 @@ void Foam::fiberCloud::evolve()
     const clockValue start(clockValue::now());
 
     coupling_->clear();
-    stress_->clear();
+    if (stress_.valid())
+    {
+        stress_->clear();
+    }
     frictionRatio_ = 0;
     forceOnFibers_ = Zero;
     torqueOnFibers_ = Zero;
@@ -787,7 +851,10 @@ void Foam::fiberCloud::evolve()
     {
         history_->record();
     }
-    stress_->write(U_);
+    if (stress_.valid())
+    {
+        stress_->write(U_);
+    }
 
     const label N = nFibers();
     state_.set("nFibers", N);

@@ -123,7 +123,8 @@ private:
         //- Most cloud sub-steps per fluid step that contacts may ask for
         label maxSubCycles_;
 
-        //- Shear rate of the walls
+        //- The walls' velocities (bottom, top) and their shear rate
+        FixedList<vector, 2> wallVelocities_;
         scalar shearRate_;
 
         //- The cloud's state beyond the fiber fields, written with every
@@ -143,7 +144,7 @@ private:
         //- History of chosen fibers (optional)
         autoPtr<fiberHistory> history_;
 
-        //- The suspension's stress, each step
+        //- The suspension's stress, each step (writeStress, default true)
         autoPtr<fiberStress> stress_;
 
         //- Totals on all fibers this step: force, torque about the origin
@@ -160,8 +161,8 @@ private:
         //  gap, or (with contacts or several fibers) half its side
         void checkFitsBox(const label n) const;
 
-        //- Shear rate from the walls' mean velocities
-        scalar wallShearRate() const;
+        //- The bottom and top walls' mean velocities
+        FixedList<vector, 2> meanWallVelocities() const;
 
         //- Check the placements and make the fibers each processor owns
         void addFibers(const List<fiberPlacement>& placements);
@@ -246,6 +247,12 @@ public:
             label nFibers() const;
 
             scalar shearRate() const { return shearRate_; }
+
+            //- Mean velocities of the bottom and the top wall
+            const FixedList<vector, 2>& wallVelocities() const
+            {
+                return wallVelocities_;
+            }
             scalar magnetisation() const
             {
                 return magnetic_->magnetisation();

@@ -33,6 +33,32 @@ Foam::fiberHistory::fiberHistory
        && fibers[0].wordToken() == "all"))
     {
         ids_.insert(dict.get<labelList>("fibers"));
+
+        // Every id must be a fiber of the cloud
+        labelHashSet found;
+        for (const fiberParticle& p : cloud)
+        {
+            if (ids_.found(p.id()))
+            {
+                found.insert(p.id());
+            }
+        }
+        reduce(found, bitOrOp<labelHashSet>());
+        if (found.size() != ids_.size())
+        {
+            labelHashSet missing(ids_);
+            missing.erase(found);
+            FatalIOErrorInFunction(dict)
+                << "fibers:";
+            for (const label id : missing.sortedToc())
+            {
+                FatalIOError<< ' ' << id;
+            }
+            FatalIOError
+                << " are not in the cloud, whose " << cloud.nFibers()
+                << " fibers have ids 0 to " << cloud.nFibers() - 1
+                << exit(FatalIOError);
+        }
     }
 
     if (Pstream::master())

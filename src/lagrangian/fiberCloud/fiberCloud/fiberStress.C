@@ -59,7 +59,21 @@ Foam::scalarField Foam::fiberStress::wallShear
     reduce(area, sumOp<scalarField>());
     forAll(shear, i)
     {
-        shear[i] *= cloud_.fluidViscosity()/max(area[i/2], VSMALL);
+        shear[i] *= cloud_.fluidViscosity();
+    }
+
+    // The fibers pull the top wall by the force it gives them, the bottom
+    // wall by the opposite
+    for (const label wall : {0, 1})
+    {
+        const vector F(returnReduce(wallForces_[wall], sumOp<vector>()));
+        const scalar sign = wall ? 1 : -1;
+        shear[2*wall] += sign*F.x();
+        shear[2*wall + 1] += sign*F.y();
+    }
+    forAll(shear, i)
+    {
+        shear[i] /= max(area[i/2], VSMALL);
     }
     return shear;
 }
@@ -98,7 +112,9 @@ Foam::fiberStress::fiberStress(const fiberCloud& cloud)
         << cloud.fluidViscosity() << " Pa s; fiber length "
         << cloud.fiberLength() << " m, diameter " << cloud.fiberDiameter()
         << " m" << nl
-        << "# wall*: eta dU/dz on the wall; pp: <pp>; M: mean magnetisation"
+        << "# wall*: the wall's Sigma (eta dU/dz and the fibers' pull on"
+        << " it by contact and on its images, per area); pp: <pp>; M: mean"
+        << " magnetisation"
         << " [A/m]" << nl
         << "# t gammaDot nFibers";
     const char* ij[9] = {"xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
@@ -121,6 +137,9 @@ Foam::fiberStress::fiberStress(const fiberCloud& cloud)
 void Foam::fiberStress::clear()
 {
     parts_ = tensor::zero;
+    wallForces_ = Zero;
+    pairForce_ = Zero;
+    pairForceMagnitude_ = 0;
     orientation_ = Zero;
     moment_ = Zero;
     fibers_ = 0;
@@ -133,6 +152,16 @@ void Foam::fiberStress::write(const volVectorField& U)
     reduce(orientation_, sumOp<symmTensor>());
     reduce(moment_, sumOp<vector>());
     reduce(fibers_, sumOp<scalar>());
+    reduce(pairForce_, sumOp<vector>());
+    reduce(pairForceMagnitude_, sumOp<scalar>());
+    if (pairForceMagnitude_ > 0)
+    {
+        // What the walls miss beyond the fluid's transient
+        Info<< "contact: net pair force " << pairForce_ << " N, "
+            << mag(pairForce_)/pairForceMagnitude_ << " of the pair forces'"
+            << " sum of magnitudes (lagged partners, friction scaled per"
+            << " fiber)" << endl;
+    }
     const scalarField walls(wallShear(U));
     if (!Pstream::master())
     {

@@ -11,8 +11,8 @@ Class
 Description
     The suspension's stress, each time step, to
     postProcessing/<cloud>/<startTime>/stress.dat: the particle stress per
-    unit box volume (Batchelor) by contribution, the fluid's shear traction
-    on each wall, the orientation tensor <pp> and the mean magnetisation.
+    unit box volume (Batchelor) by contribution, the shear stress each wall
+    measures, the orientation tensor <pp> and the mean magnetisation.
 
     Convention: Sigma_ij is the force component i on a plane of normal j
     (traction t_i = Sigma_ij n_j); with flow x and gradient z the walls
@@ -28,8 +28,12 @@ Description
                      (with particle inertia)
 
     The bulk shear stress is eta gammaDot + total_xz; a dilute suspension's
-    viscosity is eta (1 + total_xz/(eta gammaDot)). The walls' Sigma_xz is
-    eta du_x/dz there, averaged over the wall. A restarted run writes a new
+    viscosity is eta (1 + total_xz/(eta gammaDot)). A wall's Sigma_xz is
+    what a rheometer's wall measures: eta du_x/dz averaged over it, plus
+    the force the fibers exert on it per area, by contact and on its
+    magnetic images (the top wall pulled by F_x/A where it pulls the
+    fibers by F_x, the bottom wall by -F_x/A; an image below the box is
+    the bottom wall's, above it the top's). A restarted run writes a new
     file under its start time.
 
 SourceFiles
@@ -82,6 +86,14 @@ private:
         //- This step's sums over the local fibers, by contribution
         tensorField parts_;
 
+        //- The walls' forces on the fibers (bottom, top)
+        FixedList<vector, 2> wallForces_;
+
+        //- Sums of the fibers' pair contact forces and of their
+        //  magnitudes: the first vanishes where action equals reaction
+        vector pairForce_;
+        scalar pairForceMagnitude_;
+
         //- Sums of pp and of the magnetic moments, and the weight of the
         //  fibers summed
         symmTensor orientation_;
@@ -94,7 +106,8 @@ private:
 
     // Private Member Functions
 
-        //- The fluid's Sigma_xz, Sigma_yz on the bottom and the top wall
+        //- The suspension's Sigma_xz, Sigma_yz on the bottom and the top
+        //  wall: the fluid's eta dU/dz and the fibers' pull on the wall
         scalarField wallShear(const volVectorField& U) const;
 
 
@@ -114,6 +127,22 @@ public:
         void add(const contribution part, const tensor& S, const scalar w)
         {
             parts_[label(part)] += w*S;
+        }
+
+        //- Add the bottom and the top wall's forces on a fiber (contacts,
+        //  magnetic images), with the sub-step's weight
+        void addWallForces(const FixedList<vector, 2>& F, const scalar w)
+        {
+            wallForces_[0] += w*F[0];
+            wallForces_[1] += w*F[1];
+        }
+
+        //- Add the other fibers' contact forces on a fiber, with the
+        //  sub-step's weight
+        void addPairForce(const vector& F, const scalar w)
+        {
+            pairForce_ += w*F;
+            pairForceMagnitude_ += w*mag(F);
         }
 
         //- Add a fiber's axis and magnetic moment, with the sub-step's

@@ -132,6 +132,14 @@ void Foam::shearBox::indexCells()
             << " the first cell's size " << h << " gives " << n_
             << exit(FatalError);
     }
+    if (n_[2] < 2)
+    {
+        FatalErrorInFunction
+            << "the shear box has " << n_[2] << " cell across the gap (z):"
+            << " the fibers' kernel needs at least 2 between the walls;"
+            << " mesh the gap with nz >= 2 (blockMeshDict)"
+            << exit(FatalError);
+    }
 
     cellIndex_.setSize(mesh_.nCells());
     const scalar cellVolume = V/nTotal;

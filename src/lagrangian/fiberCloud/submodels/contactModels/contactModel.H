@@ -34,6 +34,8 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "fiberSubmodel.H"
 #include "fiberMotionSystem.H"
+#include "vector.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,6 +48,17 @@ class fiberParticle;
 /*---------------------------------------------------------------------------*\
                          Class contactModel Declaration
 \*---------------------------------------------------------------------------*/
+
+//- What a fiber's contacts give it: its share of the particle stress
+//  (fiberContact.H), the forces of the bottom and the top wall, and the sum
+//  of the other fibers' forces
+struct contactAction
+{
+    fiberCore::tensor3 stress;
+    FixedList<vector, 2> wallForces;
+    vector pairForce;
+};
+
 
 class contactModel
 :
@@ -111,9 +124,9 @@ public:
             const fiberCore::vector3& omega
         ) const = 0;
 
-        //- The fiber's share of the particle stress of the contacts of the
-        //  last addTo, at its solved velocities (fiberContact.H)
-        virtual fiberCore::tensor3 stress
+        //- What the contacts of the last addTo give the fiber at its
+        //  solved velocities
+        virtual contactAction action
         (
             const fiberCore::vector3& v,
             const fiberCore::vector3& omega

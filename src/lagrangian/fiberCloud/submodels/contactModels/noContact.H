@@ -80,13 +80,16 @@ public:
             return 0;
         }
 
-        virtual fiberCore::tensor3 stress
+        virtual contactAction action
         (
             const fiberCore::vector3&,
             const fiberCore::vector3&
         ) const
         {
-            return fiberCore::tensor3::Zero();
+            return contactAction
+            {
+                fiberCore::tensor3::Zero(), FixedList<vector, 2>(Zero), Zero
+            };
         }
 
         virtual void report() const

@@ -203,6 +203,14 @@ Foam::contactModels::roughContact::roughContact
             << " outerGap and referenceVelocity not negative"
             << exit(FatalIOError);
     }
+    if (parameters_.roughness >= 0.5*cloud.fiberDiameter())
+    {
+        FatalIOErrorInFunction(dict)
+            << "roughness " << parameters_.roughness << " m must stay below"
+            << " the fiber radius " << 0.5*cloud.fiberDiameter() << " m (the"
+            << " contact law acts over gaps of +-roughness; the paper's is"
+            << " 0.05 D)" << exit(FatalIOError);
+    }
     if (referenceVelocity_ == 0)
     {
         referenceVelocity_ = cloud.shearRate()*cloud.fiberLength();
@@ -361,11 +369,12 @@ void Foam::contactModels::roughContact::addTo
             )
         );
     }
-    fiberCore::addWallContacts
-    (
-        system, i, cloud_.box().zMin(), cloud_.box().zMax(), parameters,
-        records_
-    );
+    const FixedList<vector, 2>& U = cloud_.wallVelocities();
+    const fiberCore::wallPair walls
+    {
+        cloud_.box().zMin(), cloud_.box().zMax(), toEigen(U[0]), toEigen(U[1])
+    };
+    fiberCore::addWallContacts(system, i, walls, parameters, records_);
 }
 
 
@@ -391,18 +400,30 @@ Foam::scalar Foam::contactModels::roughContact::frictionRatio
 }
 
 
-fiberCore::tensor3 Foam::contactModels::roughContact::stress
+Foam::contactAction Foam::contactModels::roughContact::action
 (
     const fiberCore::vector3& v,
     const fiberCore::vector3& omega
 ) const
 {
-    fiberCore::tensor3 S = fiberCore::tensor3::Zero();
+    contactAction result
+    {
+        fiberCore::tensor3::Zero(), FixedList<vector, 2>(Zero), Zero
+    };
     for (const fiberCore::contactRecord& r : records_)
     {
-        S += fiberCore::contactStress(r, v, omega);
+        result.stress += fiberCore::contactStress(r, v, omega);
+        const vector F(toFoam(fiberCore::contactForce(r, v, omega)));
+        if (r.wall)
+        {
+            result.wallForces[r.wall > 0] += F;
+        }
+        else
+        {
+            result.pairForce += F;
+        }
     }
-    return S;
+    return result;
 }
 
 

@@ -159,7 +159,7 @@ public:
             const fiberCore::vector3& omega
         ) const;
 
-        virtual fiberCore::tensor3 stress
+        virtual contactAction action
         (
             const fiberCore::vector3& v,
             const fiberCore::vector3& omega

@@ -37,7 +37,15 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
     const word type(law.get<word>("type"));
     if (type == "constant")
     {
-        return law.get<scalar>("M");
+        const scalar M = law.get<scalar>("M");
+        if (M < 0)
+        {
+            FatalIOErrorInFunction(law)
+                << "M " << M << " must not be negative: the charges' signs"
+                << " follow the field direction (+q at the end along it)"
+                << exit(FatalIOError);
+        }
+        return M;
     }
     if (type != "linear" && type != "saturating")
     {
@@ -146,6 +154,8 @@ Foam::magneticModels::magneticChargeModel::poleForces
     fiberCore::vector3 F(fiberCore::vector3::Zero());
     fiberCore::vector3 T(fiberCore::vector3::Zero());
     fiberCore::tensor3 W(fiberCore::tensor3::Zero());
+    FixedList<vector, 2> wallForces(Zero);
+    const scalar zMin = cloud_.box().zMin(), zMax = cloud_.box().zMax();
     auto addSources = [&]
     (
         const std::vector<chargeSource>& sources,
@@ -170,6 +180,11 @@ Foam::magneticModels::magneticChargeModel::poleForces
             }
             F += Fb;
             W += fiberCore::pairVirial(0.5*(ci - c - b.owner), Fb);
+            const scalar z = charge.position(2);
+            if (z < zMin || z > zMax)
+            {
+                wallForces[z > zMax] += toFoam(Fb);
+            }
         }
     };
     auto minimumImage = [&](const label j)
@@ -232,7 +247,10 @@ Foam::magneticModels::magneticChargeModel::poleForces
         );
     }
 
-    return poleAction{toFoam(F), toFoam(T), W + fiberCore::coupleStress(T)};
+    return poleAction
+    {
+        toFoam(F), toFoam(T), W + fiberCore::coupleStress(T), wallForces
+    };
 }
 
 
@@ -435,6 +453,16 @@ fiberCore::vector3 Foam::magneticModels::magneticChargeModel::moment
         p.diameter(), M_, toEigen(direction_)
     );
     return poles[0].charge*(poles[0].position - poles[1].position);
+}
+
+
+Foam::FixedList<Foam::vector, 2>
+Foam::magneticModels::magneticChargeModel::wallForces
+(
+    const fiberParticle& p
+) const
+{
+    return forces_[p.id()].wallForces;
 }
 
 

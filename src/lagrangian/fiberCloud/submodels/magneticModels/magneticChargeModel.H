@@ -76,13 +76,15 @@ class magneticChargeModel
         fiberCore::vector3 owner;
     };
 
-    //- The pole forces' action on a fiber: force, torque about its centre
-    //  and its share of the particle stress
+    //- The pole forces' action on a fiber: force, torque about its centre,
+    //  its share of the particle stress, and the forces of the bottom and
+    //  the top wall's images (those below and above the box)
     struct poleAction
     {
         vector force;
         vector torque;
         fiberCore::tensor3 stress;
+        FixedList<vector, 2> wallForces;
     };
 
 
@@ -175,6 +177,8 @@ public:
         virtual fiberCore::vector3 moment(const fiberParticle& p) const;
 
         virtual fiberCore::tensor3 pairStress(const fiberParticle& p) const;
+
+        virtual FixedList<vector, 2> wallForces(const fiberParticle& p) const;
 };
 
 

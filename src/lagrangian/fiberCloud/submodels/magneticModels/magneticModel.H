@@ -36,6 +36,8 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "fiberSubmodel.H"
 #include "fiberMotionSystem.H"
+#include "vector.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,6 +115,13 @@ public:
         (
             const fiberParticle& p,
             const fiberCore::vector3& axis
+        ) const = 0;
+
+        //- The forces of the bottom and the top wall on a fiber: of the
+        //  wall images below and above the box
+        virtual FixedList<vector, 2> wallForces
+        (
+            const fiberParticle& p
         ) const = 0;
 
         //- A fiber's magnetic moment [A m^2]

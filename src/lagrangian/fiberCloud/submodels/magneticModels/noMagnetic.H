@@ -85,6 +85,11 @@ public:
             return fiberCore::vector3::Zero();
         }
 
+        virtual FixedList<vector, 2> wallForces(const fiberParticle&) const
+        {
+            return FixedList<vector, 2>(Zero);
+        }
+
         virtual fiberCore::tensor3 pairStress(const fiberParticle&) const
         {
             return fiberCore::tensor3::Zero();
