@@ -88,23 +88,4 @@ fiberCore::tensor3 fiberCore::spheroidStresslet::stresslet
 }
 
 
-// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
-
-fiberCore::tensor3 fiberCore::coupleStress(const vector3& T)
-{
-    // (1/2 eps.T)_ij = 1/2 eps_ijk T_k, and [T]x_ij = eps_ikj T_k
-    return -0.5*crossMatrix(T);
-}
-
-
-fiberCore::tensor3 fiberCore::pairVirial
-(
-    const vector3& rij,
-    const vector3& Fij
-)
-{
-    return -Fij*rij.transpose();
-}
-
-
 // ************************************************************************* //

@@ -99,12 +99,23 @@ public:
 };
 
 
-//- Antisymmetric stress 1/2 eps.T of a torque T
-tensor3 coupleStress(const vector3& T);
+//- Antisymmetric stress 1/2 eps.T of a torque T,
+//  (1/2 eps.T)_ij = 1/2 eps_ijk T_k (inline: summed over every contact)
+inline tensor3 coupleStress(const vector3& T)
+{
+    tensor3 C;
+    C <<         0,  0.5*T(2), -0.5*T(1),
+         -0.5*T(2),         0,  0.5*T(0),
+          0.5*T(1), -0.5*T(0),         0;
+    return C;
+}
 
 //- Interaction virial -F_ij r_ij^T of the force F_ij on i from j,
-//  r_ij = x_i - x_j
-tensor3 pairVirial(const vector3& rij, const vector3& Fij);
+//  r_ij = x_i - x_j (inline: it is summed over every pair)
+inline tensor3 pairVirial(const vector3& rij, const vector3& Fij)
+{
+    return -Fij*rij.transpose();
+}
 
 
 } // End namespace fiberCore
