@@ -76,7 +76,9 @@ def correlation_time(x, dt):
 
 def block_mean(x, dt):
     """Mean, its standard error from block averages, and the correlation
-    time found."""
+    time found. Blocks of three correlation times; where that leaves fewer
+    than ten, ten shorter blocks, whose error bar is then too small (the
+    window's length in correlation times says by how much to trust it)."""
     x = np.asarray(x, float)
     tau = correlation_time(x, dt)
     length = max(1, int(np.ceil(3 * tau / dt)))
@@ -126,6 +128,11 @@ def report(result):
     t0, t1 = result["t"]
     lines = [f"steady state t = {t0:g} ... {t1:g} s, correlation time "
              f"{result['tau']:.3g} s"]
+    spans = (t1 - t0) / max(result["tau"], 1e-300)
+    if spans < 30:
+        lines.append(f"warning: the window holds {spans:.3g} correlation "
+                     "times, fewer than 30 (ten blocks of three): the error "
+                     "bars are too small; run longer")
     labels = {
         "bulk": "eta_eff/eta from the bulk stress  ",
         "wallBottom": "eta_eff/eta from the still wall   ",

@@ -13,18 +13,19 @@ License
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-std::array<fiberCore::pointForce, 2> fiberCore::torquePair
+std::array<fiberCore::pointForce, 4> fiberCore::torquePairs
 (
     const Eigen::Vector3d& T,
     const Eigen::Vector3d& z,
     const double D
 )
 {
+    std::array<pointForce, 4> forces;
     const double magT = T.norm();
     if (magT == 0)
     {
-        return {{{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()},
-                 {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}}};
+        forces.fill({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+        return forces;
     }
 
     Eigen::Vector3d tau = T.cross(z);
@@ -39,8 +40,15 @@ std::array<fiberCore::pointForce, 2> fiberCore::torquePair
     }
     tau.normalize();
 
-    const Eigen::Vector3d f = T.cross(tau)/D;
-    return {{{0.5*D*tau, f}, {-0.5*D*tau, -f}}};
+    const Eigen::Vector3d halfT = 0.5*T;
+    const std::array<Eigen::Vector3d, 2> levers{{tau, T.cross(tau)/magT}};
+    for (int k = 0; k < 2; ++k)
+    {
+        const Eigen::Vector3d f = halfT.cross(levers[k])/D;
+        forces[2*k] = {0.5*D*levers[k], f};
+        forces[2*k + 1] = {-0.5*D*levers[k], -f};
+    }
+    return forces;
 }
 
 

@@ -6,12 +6,16 @@ License
     License version 3 or later, as OpenFOAM is (see LICENSE).
 
 Description
-    A torque T on a fluid without torques, as a pair of opposite point
-    forces: +(1/D) T x tau at +(D/2) tau and -(1/D) T x tau at -(D/2) tau
-    from the fiber centre, tau = (T x z)/|T x z| for the fiber axis z (any
-    unit tau normal to T when T is along z). Their moment is exactly T and
-    their sum zero. (For T = -T_h this is the paper's pair for a fiber's
-    hydrodynamic torque T_h.)
+    A torque T on a fluid without torques, as a pure couple of point
+    forces: two orthogonal pairs, each carrying T/2. With tau1 = (T x z)/
+    |T x z| for the fiber axis z (any unit vector normal to T when T is
+    along z) and tau2 = (T/|T|) x tau1, pair k puts +-(1/D) (T/2) x tau_k
+    at +-(D/2) tau_k from the fiber centre. Their sum is zero, their moment
+    exactly T, and their first moment sum f x^T is the antisymmetric
+    1/2 [T]x alone. A single pair (the paper's, for T = -T_h of a fiber's
+    hydrodynamic torque T_h) has the moment T too, but its first moment
+    (T x tau) tau^T also has a symmetric part as large: it would give the
+    fluid a stresslet the fiber does not have.
 
 SourceFiles
     torquePair.C
@@ -36,9 +40,9 @@ struct pointForce
 };
 
 
-//- The pair for torque T on a fiber of axis z and diameter D; empty
+//- The two pairs for torque T on a fiber of axis z and diameter D; zero
 //  forces for T = 0
-std::array<pointForce, 2> torquePair
+std::array<pointForce, 4> torquePairs
 (
     const Eigen::Vector3d& T,
     const Eigen::Vector3d& z,

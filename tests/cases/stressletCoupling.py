@@ -13,7 +13,12 @@ over the run's second half:
     1 % of its particle part;
   stresslet false: a force- and torque-free fiber gives the fluid nothing,
     and the walls must miss most of the bulk's particle part (below a
-    quarter of it).
+    quarter of it);
+  a field-held fiber (one fiber at K/K_c = 2.8, the field along the
+    gradient), stresslet true: its stresslet and its field couple, given to
+    the fluid as a pure couple, make both walls read the bulk within 1 %
+    of its particle part (a single force pair for the torque gave the
+    walls a stresslet as large as the couple: 17 % too much).
 """
 
 import os
@@ -29,8 +34,19 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 
 
-def run(stresslet):
-    name = "stresslet" + ("On" if stresslet else "Off")
+HELD = ("{ type magneticCharges; H0 1000; direction (0 0 1); "
+        "magnetisation { type constant; M 3e4; } fieldTorque true; "
+        "periodicShells 0; wallImages false; }")
+
+
+def run(stresslet, held=False):
+    name = "stresslet" + ("On" if stresslet else "Off") + \
+        ("Held" if held else "")
+    scene = [(PROPERTIES, "initialFibers/number", 1),
+             (PROPERTIES, "magnetic", HELD),
+             ("caseParameters", "Lx", 1e-3), ("caseParameters", "Ly", 1e-3),
+             ("caseParameters", "Lz", 1e-3),
+             ("caseParameters", "Uwall", 1e-2)] if held else []
     case = make_case(
         os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
         [(PROPERTIES, "coupling/type", "twoWay"),
@@ -44,7 +60,7 @@ def run(stresslet):
          ("caseParameters", "Lx", 5e-4), ("caseParameters", "Ly", 5e-4),
          ("caseParameters", "Lz", 5e-4), ("caseParameters", "Uwall", 5e-3),
          ("controlDict", "endTime", 4.0),
-         ("controlDict", "writeInterval", 4.0)])
+         ("controlDict", "writeInterval", 4.0)] + scene)
     set_linear_couette(case)
     run_solver(case)
     return steady_viscosity(case, start=1.0)
@@ -52,11 +68,12 @@ def run(stresslet):
 
 def main():
     failures = 0
-    for stresslet in (True, False):
-        r = run(stresslet)
+    for stresslet, held in ((True, False), (False, False), (True, True)):
+        r = run(stresslet, held)
         bulk, bulk_error = r["bulk"]
         part = bulk - 1
-        print(f"stresslet {str(stresslet).lower()}: bulk eta_eff/eta - 1 = "
+        print(f"stresslet {str(stresslet).lower()}"
+              f"{', a field-held fiber' if held else ''}: bulk eta_eff/eta - 1 = "
               f"{part:.4e} +- {bulk_error:.1e}")
         for wall in ("wallBottom", "wallTop"):
             value, error = r[wall]
@@ -70,7 +87,7 @@ def main():
         ok = part > 0
         failures += not ok
         print(f"  the fibers thicken the suspension: {'PASS' if ok else 'FAIL'}")
-    print(f"{6 - failures} passed, {failures} failed")
+    print(f"{9 - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

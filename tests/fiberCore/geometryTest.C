@@ -224,8 +224,10 @@ TEST(periodicBins, minimumImage)
     EXPECT_NEAR((d - Vector3d(-0.1, 0.5, 2.5)).norm(), 0, 1e-15);
 }
 
-TEST(torquePair, momentIsTheTorqueAndSumIsZero)
+TEST(torquePairs, aPureCoupleOfTheTorque)
 {
+    // Sum zero, moment T, first moment sum f x^T antisymmetric (no
+    // stresslet), all four forces at D/2 from the centre normal to T
     std::mt19937 gen(11);
     std::uniform_real_distribution<double> u(-1, 1);
     const double D = 1e-5;
@@ -236,17 +238,19 @@ TEST(torquePair, momentIsTheTorqueAndSumIsZero)
         const Vector3d z = sample % 4
             ? Vector3d(u(gen), u(gen), u(gen)).normalized()
             : Vector3d(T.normalized());
-        const auto pair = torquePair(T, z, D);
         Vector3d moment = Vector3d::Zero(), sum = Vector3d::Zero();
-        for (const pointForce& p : pair)
+        Eigen::Matrix3d first = Eigen::Matrix3d::Zero();
+        for (const pointForce& p : torquePairs(T, z, D))
         {
             moment += p.offset.cross(p.force);
             sum += p.force;
+            first += p.force*p.offset.transpose();
             EXPECT_NEAR(p.offset.norm(), 0.5*D, 1e-18);
             EXPECT_NEAR(p.offset.dot(T), 0, 1e-12*T.norm()*D);
         }
         EXPECT_LT((moment - T).norm(), 1e-14*T.norm());
         EXPECT_LT(sum.norm(), 1e-14*T.norm()/D);
+        EXPECT_LT((first + first.transpose()).norm(), 1e-14*T.norm());
     }
 }
 

@@ -184,7 +184,7 @@ void Foam::couplingModels::twoWayCoupling::deposit
     for
     (
         const fiberCore::pointForce& pf
-      : fiberCore::torquePair(-toEigen(T), toEigen(axis), diameter)
+      : fiberCore::torquePairs(-toEigen(T), toEigen(axis), diameter)
     )
     {
         addPointForce(centre + toFoam(pf.offset), toFoam(pf.force), 0);

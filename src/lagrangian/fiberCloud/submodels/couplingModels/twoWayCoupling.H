@@ -10,8 +10,10 @@ Class
 
 Description
     Two-way coupling: each fiber gives the fluid -F at its centre and its
-    torque -T as the force pair -+(1/D) T x tau at r +- (D/2) tau,
-    tau = (T x z)/|T x z|, whose moment is exactly -T, and with
+    torque -T as a pure couple, two orthogonal force pairs of arm D
+    (fiberCore::torquePairs) whose moment is exactly -T and whose first
+    moment has no symmetric part (one pair, the paper's, would add a
+    stresslet as large as the couple), and with
     'stresslet true' its stresslet S as three force dipoles of arm D along
     S's principal axes, whose first moment is -S (fiberCore::
     stressletDipoles): without them a force- and torque-free fiber gives
