@@ -8,7 +8,9 @@ made invalid in a written cloud (restarted from it) must stop with an
 OpenFOAM fatal error naming the fiber, the time and the quantity, not an
 uncaught exception of the physics kernels; a restart from a written time
 whose fibers have another size than fibers/length and diameter stops
-before that, naming the keywords.
+before that, naming the keywords. Misspelled optional keywords of the
+cloud's dictionary and of its contact, magnetic, coupling and history
+dictionaries are warned about, naming them, and the run goes on.
 """
 
 import os
@@ -213,7 +215,25 @@ def main():
     failures += not ran
     print(f"'contact none;' and 'magnetic none;' as words: "
           f"{'PASS' if ran else 'FAIL'}")
-    print(f"{len(CASES) + 1 - failures} passed, {failures} failed")
+
+    # Misspelled optional keywords: a warning naming each, the run goes on
+    case = make_case(os.path.join(HERE, "fiberBox"),
+                     os.path.join(HERE, "runs", "misspelled"),
+                     [(PROPERTIES, "maxSubCycle", 5),
+                      (PROPERTIES, "history/intervall", 2),
+                      (PROPERTIES, "coupling", "{ type twoWay; "
+                                               "stresslett true; }"),
+                      ("controlDict", "endTime", 0.01)])
+    done = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
+                          text=True)
+    output = done.stdout + done.stderr
+    warned = done.returncode == 0 and all(
+        f"keyword {key} is unknown here" in output
+        for key in ("maxSubCycle", "intervall", "stresslett"))
+    failures += not warned
+    print(f"misspelled optional keywords warned, the run goes on: "
+          f"{'PASS' if warned else 'FAIL'}")
+    print(f"{len(CASES) + 2 - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

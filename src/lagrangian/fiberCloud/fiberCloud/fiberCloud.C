@@ -16,6 +16,7 @@ License
 #include "wallPolyPatch.H"
 #include "fvmSup.H"
 #include "spheroidStresslet.H"
+#include "dictionaryKeys.H"
 
 #include <stdexcept>
 
@@ -663,6 +664,17 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
             dict_.set(name, submodel);
         }
     }
+
+    warnUnknownKeys
+    (
+        dict_,
+        {
+            "fibers", "initialFibers", "hydrodynamics",
+            "sampling", "bodyForce", "coupling", "magnetic", "contact",
+            "particleInertia", "orientationScheme", "maxSubCycles",
+            "history", "writeStress"
+        }
+    );
 
     Info<< "Fiber cloud " << cloudName << " submodels:" << endl;
     sampling_ = samplingModel::New(dict_.subDict("sampling"), *this);

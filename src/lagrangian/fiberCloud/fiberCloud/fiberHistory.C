@@ -10,6 +10,7 @@ License
 #include "fiberHistory.H"
 #include "fiberCloud.H"
 #include "SortableList.H"
+#include "dictionaryKeys.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -22,6 +23,7 @@ Foam::fiberHistory::fiberHistory
     cloud_(cloud),
     interval_(dict.getOrDefault<label>("interval", 1))
 {
+    warnUnknownKeys(dict, {"fibers", "interval"});
     if (interval_ < 1)
     {
         FatalIOErrorInFunction(dict)

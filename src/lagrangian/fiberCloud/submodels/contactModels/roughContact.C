@@ -12,6 +12,7 @@ License
 #include "eigenConversion.H"
 #include "segmentDistance.H"
 #include "PstreamBuffers.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -163,6 +164,14 @@ Foam::contactModels::roughContact::roughContact
     touching_(0),
     smallestGap_(GREAT)
 {
+    warnUnknownKeys
+    (
+        dict,
+        {
+            "type", "roughness", "friction", "frictionLaw", "lubrication",
+            "outerGap", "referenceVelocity", "forceScaleFactor"
+        }
+    );
     parameters_.roughness = dict.get<scalar>("roughness");
     parameters_.friction = dict.get<scalar>("friction");
     parameters_.frictionLaw =

@@ -13,6 +13,7 @@ License
 #include "torquePair.H"
 #include "stressletDipoles.H"
 #include "PstreamBuffers.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -135,7 +136,9 @@ Foam::couplingModels::twoWayCoupling::twoWayCoupling
     remoteDrag_(Pstream::nProcs()),
     force_(Zero),
     torque_(Zero)
-{}
+{
+    warnUnknownKeys(dict, {"type", "stresslet"});
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

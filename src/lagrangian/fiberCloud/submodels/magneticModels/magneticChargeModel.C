@@ -12,6 +12,7 @@ License
 #include "eigenConversion.H"
 #include "spheroidDrag.H"
 #include "spheroidStresslet.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -289,6 +290,15 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
             << direction_ << " has a part along the walls; set direction"
             << " (0 0 1) or wallImages false" << exit(FatalIOError);
     }
+    warnUnknownKeys
+    (
+        dict,
+        {
+            "type", "H0", "direction", "magnetisation", "fieldTorque",
+            "periodicShells", "wallImages", "reflections", "cutoff",
+            "checkCutoff"
+        }
+    );
     M_ = readMagnetisation(dict);
     Info<< "    magnetisation M = " << M_ << " A/m at H0 = " << H0_ << " A/m"
         << endl;
