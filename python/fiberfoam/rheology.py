@@ -77,8 +77,10 @@ def correlation_time(x, dt):
 def block_mean(x, dt):
     """Mean, its standard error from block averages, and the correlation
     time found. Blocks of three correlation times; where that leaves fewer
-    than ten, ten shorter blocks, whose error bar is then too small (the
-    window's length in correlation times says by how much to trust it)."""
+    than ten, ten shorter blocks. The error is at least sigma sqrt(2 tau/T)
+    of a stationary series of length T, which short blocks underestimate;
+    below thirty correlation times the window is too short to trust
+    either."""
     x = np.asarray(x, float)
     tau = correlation_time(x, dt)
     length = max(1, int(np.ceil(3 * tau / dt)))
@@ -88,6 +90,9 @@ def block_mean(x, dt):
         blocks = x.size // length
     means = x[:blocks * length].reshape(blocks, length).mean(axis=1)
     error = means.std(ddof=1) / np.sqrt(blocks) if blocks > 1 else np.inf
+    # Never below the error the correlation time gives the mean of a
+    # stationary series, sigma sqrt(2 tau/T): short blocks underestimate
+    error = max(error, x.std() * np.sqrt(2 * tau / (x.size * dt)))
     return x.mean(), error, tau
 
 
@@ -132,7 +137,7 @@ def report(result):
     if spans < 30:
         lines.append(f"warning: the window holds {spans:.3g} correlation "
                      "times, fewer than 30 (ten blocks of three): the error "
-                     "bars are too small; run longer")
+                     "bars are rough; run longer")
     labels = {
         "bulk": "eta_eff/eta from the bulk stress  ",
         "wallBottom": "eta_eff/eta from the still wall   ",

@@ -171,6 +171,11 @@ def main():
     for name in RUNS:
         print(f"{name}: the pair contacts' net force shifts the walls by up "
               f"to {results[name][2]:.3g} (its mean over eta gammaDot A)")
+        r = results[name][0]
+        window = (r["t"][1] - r["t"][0]) / r["tau"]
+        if window < 30:
+            print(f"{name}: the window holds {window:.3g} correlation times "
+                  "(fewer than 30): its error bars are rough")
     on, off = results["fieldOn"][0], results["fieldOff"][0]
     print(f"the field raises eta_eff/eta by {on['bulk'][0] - off['bulk'][0]:.4f}"
           f" (bulk), {on['wallTop'][0] - off['wallTop'][0]:.4f} (moving "

@@ -116,6 +116,8 @@ Foam::fiberStress::fiberStress(const fiberCloud& cloud)
         << " it by contact and on its images, per area); pp: <pp>; M: mean"
         << " magnetisation"
         << " [A/m]" << nl
+        << "# t: the step's end (its stress is the solves', with the laws"
+        << " at orientationScheme's axis); nFibers: the fibers summed" << nl
         << "# t gammaDot nFibers";
     const char* ij[9] = {"xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
     for (label k = -1; k < parts_.size(); ++k)
