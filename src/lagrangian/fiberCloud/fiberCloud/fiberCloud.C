@@ -291,10 +291,11 @@ void Foam::fiberCloud::readWrittenFibers()
             mag(p.length() - length_) > 1e-9*length_
          || mag(p.diameter() - diameter_) > 1e-9*diameter_;
     }
-    if (returnReduce(changed, sumOp<label>()))
+    reduce(changed, sumOp<label>());
+    if (changed)
     {
         FatalIOErrorInFunction(dict_.subDict("fibers"))
-            << returnReduce(changed, sumOp<label>()) << " of the " << nRead
+            << changed << " of the " << nRead
             << " fibers written at time " << timeName << " have another"
             << " length or diameter than fibers/length " << length_
             << " and fibers/diameter " << diameter_ << ": the size cannot"
@@ -530,7 +531,13 @@ void Foam::fiberCloud::evolveFiber
         ),
         0
     );
-    const tensor S(toFoam(hydrodynamics_->stresslet(shape, zLaw, flow, omega)));
+    // The stresslet, where the stress output or the coupling takes it
+    const tensor S
+    (
+        stress_.valid() || coupling_->takesStresslet()
+      ? toFoam(hydrodynamics_->stresslet(shape, zLaw, flow, omega))
+      : tensor::zero
+    );
     coupling_->deposit(centre, toFoam(zLaw), p.diameter(),
         weight*toFoam(Fh), weight*toFoam(Th), weight*S, weight*heldDrag);
     forceOnFibers_ += weight*toFoam(Fh);

@@ -96,6 +96,9 @@ public:
             return IOobject(name, mesh.time().timeName(), mesh);
         }
 
+        //- Whether deposit gives the fluid the fibers' stresslets
+        virtual bool takesStresslet() const = 0;
+
         //- Start a time step with nothing deposited
         virtual void clear() = 0;
 

@@ -57,6 +57,11 @@ public:
 
     // Member Functions
 
+        virtual bool takesStresslet() const
+        {
+            return false;
+        }
+
         virtual void clear()
         {}
 

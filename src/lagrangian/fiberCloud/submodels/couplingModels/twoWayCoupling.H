@@ -99,6 +99,11 @@ public:
 
     // Member Functions
 
+        virtual bool takesStresslet() const
+        {
+            return stresslet_;
+        }
+
         virtual void clear();
 
         virtual void deposit
