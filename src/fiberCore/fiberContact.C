@@ -9,6 +9,7 @@ License
 
 #include "fiberContact.H"
 #include "segmentDistance.H"
+#include "spheroidDrag.H"
 #include "spheroidStresslet.H"
 
 #include <algorithm>
@@ -201,6 +202,77 @@ fiberCore::contactRecord fiberCore::addFiberContact
         system, i, d, n, r, vOther, lubrication, 0.5*(i.centre - j.centre),
         parameters
     );
+}
+
+
+double fiberCore::contactStepLimit
+(
+    const fiberShape& shape,
+    const vector3& axis,
+    const double viscosity,
+    const double stiffness,
+    const std::vector<contactPoint>& contacts,
+    const bool inertia
+)
+{
+    if (stiffness <= 0 || contacts.empty())
+    {
+        return HUGE_VAL;
+    }
+    const spheroidDrag drag(shape, viscosity);
+    const tensor3 dragT(drag.translation(axis).inverse());
+    const tensor3 dragR(drag.rotation(axis).inverse());
+    const tensor3 massT(tensor3::Identity()/shape.mass());
+    const tensor3 massR(shape.inertia(axis).inverse());
+
+    // Gershgorin: the largest absolute row sum over the contacts
+    auto bound = [&](const tensor3& T, const tensor3& R)
+    {
+        double largest = 0;
+        for (const contactPoint& c : contacts)
+        {
+            const tensor3 arm(crossMatrix(c.lever).transpose()*R);
+            double row = 0;
+            for (const contactPoint& d : contacts)
+            {
+                row += std::abs
+                (
+                    c.normal.dot((T + arm*crossMatrix(d.lever))*d.normal)
+                );
+            }
+            largest = std::max(largest, row);
+        }
+        return 2*stiffness*largest;
+    };
+    const double viscous = 1.5/bound(dragT, dragR);
+    return inertia
+      ? std::max(viscous, 1.5/std::sqrt(bound(massT, massR)))
+      : viscous;
+}
+
+
+double fiberCore::loneContactStepLimit
+(
+    const fiberShape& shape,
+    const double viscosity,
+    const double stiffness,
+    const bool inertia
+)
+{
+    // The end of a fiber along z, at its surface; the most mobile
+    // direction there is the largest eigenvector of Q(r, r)
+    const vector3 z(0, 0, 1);
+    const vector3 r(0.5*shape.diameter(), 0, 0.5*shape.length());
+    const spheroidDrag drag(shape, viscosity);
+    const tensor3 arm(crossMatrix(r));
+    const tensor3 Q
+    (
+        drag.translation(z).inverse()
+      + arm.transpose()*drag.rotation(z).inverse()*arm
+    );
+    const Eigen::SelfAdjointEigenSolver<tensor3> eigen(Q);
+    const vector3 n(eigen.eigenvectors().col(2));
+    return contactStepLimit(shape, z, viscosity, stiffness, {{r, n}}, inertia);
 }
 
 

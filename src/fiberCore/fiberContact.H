@@ -154,6 +154,49 @@ struct wallPair
 };
 
 
+//- Where a fiber touches (lever from its centre) and along which normal
+struct contactPoint
+{
+    vector3 lever;
+    vector3 normal;
+};
+
+
+//- Largest stable step of the explicit normal springs (stiffness k) of
+//  one fiber's contacts. Q(r, r') = T^-1 + [r]x^T R^-1 [r']x takes a force
+//  at r' to the velocity at r (T, R the drag tensors); the springs'
+//  stiffest mode is at most
+//      lambda = 2 k max_c sum_c' |n_c.Q(r_c, r_c') n_c'|
+//  (Gershgorin over the contacts; 2 for the partner's own share). dt =
+//  1.5/lambda damps every mode at least by half a step (forward Euler is
+//  stable to 2/lambda); with inertia, the larger of that and
+//  1.5/sqrt(lambda_m), lambda_m the same bound with the inverse mass and
+//  inertia for Q. A fiber that touches two others end to end gets half
+//  the step of one that touches one: a single contact's step let such
+//  chains ring from sub-step to sub-step.
+double contactStepLimit
+(
+    const fiberShape& shape,
+    const vector3& axis,
+    double viscosity,
+    double stiffness,
+    const std::vector<contactPoint>& contacts,
+    bool inertia
+);
+
+
+//- contactStepLimit of one contact at the most mobile point of a fiber
+//  (an end, at its surface, in the most mobile direction): the limit for
+//  contacts that form during the step
+double loneContactStepLimit
+(
+    const fiberShape& shape,
+    double viscosity,
+    double stiffness,
+    bool inertia
+);
+
+
 //- Add fiber i's contacts with the walls at both of its ends; appends
 //  their records
 void addWallContacts

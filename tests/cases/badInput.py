@@ -223,13 +223,16 @@ def main():
                       (PROPERTIES, "history/intervall", 2),
                       (PROPERTIES, "coupling", "{ type twoWay; "
                                                "stresslett true; }"),
+                      (PROPERTIES, "initialFibers/files", "x"),
+                      (PROPERTIES, "sampling/kernel", "x"),
                       ("controlDict", "endTime", 0.01)])
     done = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
                           text=True)
     output = done.stdout + done.stderr
     warned = done.returncode == 0 and all(
         f"keyword {key} is unknown here" in output
-        for key in ("maxSubCycle", "intervall", "stresslett"))
+        for key in ("maxSubCycle", "intervall", "stresslett", "files",
+                    "kernel"))
     failures += not warned
     print(f"misspelled optional keywords warned, the run goes on: "
           f"{'PASS' if warned else 'FAIL'}")

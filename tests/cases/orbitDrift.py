@@ -10,6 +10,9 @@ equations; per period it drifts by
 
   - the integrator: without particle inertia the drift must fall with the
     step at second order or faster (measured: about third, 8x per halving);
+  - the Euler orientation scheme (laws at the new axis, first order):
+    without inertia its drift must fall at first order (0.8 to 1.3), far
+    above the midpoint's;
   - particle inertia, a physical drift towards tumbling (C grows): the
     difference between the runs with and without inertia must be the same
     at both steps (within 10%: it does not come from the integrator) and
@@ -36,12 +39,14 @@ RE = cox_aspect_ratio(10)
 PERIOD = jeffery_period(10.0, RE)
 
 
-def drift_per_period(inertia, dt):
-    name = f"orbitDrift_{'inertia' if inertia else 'noInertia'}_{dt:g}"
+def drift_per_period(inertia, dt, scheme="midpoint"):
+    name = f"orbitDrift_{'inertia' if inertia else 'noInertia'}_{dt:g}" \
+        f"_{scheme}"
     end = round(2 * PERIOD / dt) * dt
     case = make_case(
         TUTORIAL, os.path.join(HERE, "runs", name),
         [(PROPERTIES, "particleInertia", "true" if inertia else "false"),
+         (PROPERTIES, "orientationScheme", scheme),
          (PROPERTIES, "fibers/density", 78000),
          ("caseParameters", "nx", 4), ("caseParameters", "ny", 4),
          ("caseParameters", "nz", 4),
@@ -71,17 +76,27 @@ def main():
     steps = (0.01, 0.005)
     free = [drift_per_period(False, dt) for dt in steps]
     heavy = [drift_per_period(True, dt) for dt in steps]
+    euler = [drift_per_period(False, dt, "Euler") for dt in steps]
     order = np.log2(abs(free[0] / free[1]))
     inertial = [h - f for h, f in zip(heavy, free)]
     spread = abs(inertial[0] / inertial[1] - 1)
+    checks = []
     ok = order >= 1.8 and inertial[1] > 0 and spread < 0.1
+    checks.append(ok)
     print(f"orbit drift per period without inertia {free[0]:.3e}, "
           f"{free[1]:.3e} at dt = {steps[0]}, {steps[1]} s: order "
           f"{order:.2f} (>= 1.8); inertial part {inertial[0]:.3e}, "
           f"{inertial[1]:.3e} (the same within {spread:.1%}, tolerance "
           f"10%, positive): {'PASS' if ok else 'FAIL'}")
-    print(f"{int(ok)} passed, {int(not ok)} failed")
-    return 0 if ok else 1
+    order = np.log2(abs(euler[0] / euler[1]))
+    ok = 0.8 <= order <= 1.3 and abs(euler[1]) > 10 * abs(free[1])
+    checks.append(ok)
+    print(f"Euler orientation scheme, drift per period {euler[0]:.3e}, "
+          f"{euler[1]:.3e}: order {order:.2f} (0.8 to 1.3), "
+          f"{abs(euler[1] / free[1]):.0f} times the midpoint's (> 10): "
+          f"{'PASS' if ok else 'FAIL'}")
+    print(f"{sum(checks)} passed, {len(checks) - sum(checks)} failed")
+    return 0 if all(checks) else 1
 
 
 if __name__ == "__main__":

@@ -276,11 +276,9 @@ double collide
     // Force scale from the approach speed (the paper's viscous and
     // inertial terms with w* = w)
     const double Fc = contactLaws::forceScale(eta, 960, 1e-4, 1e-5, w, w, 0);
-    // The drag-limited contact step zeta/k (as roughContact's maxDeltaT)
-    const spheroidResistance& res = shape.resistance();
-    const double zeta = M_PI*eta*shape.a()
-       *std::min(6*std::min(res.XA(), res.YA()), 8*res.YC());
-    const double dtContact = zeta/(Fc/(2*roughness));
+    // The lone contact's step limit (roughContact's floor)
+    const double dtContact =
+        loneContactStepLimit(shape, eta, Fc/(2*roughness), true);
     const double dt = dtFactor > 0 ? dtFactor*dtContact : 0.05*roughness/w;
     double minGap = 1;
     vector3 lastNormal[2] = {vector3(0, 0, 1), vector3(0, 0, -1)};
@@ -332,15 +330,15 @@ TEST(fiberContact, headOnAndCrossingCollisionsStayWithinTheRoughness)
 TEST(fiberContact, measuredStableStepAgainstTheContactStiffness)
 {
     // Two pressed fibers settle (gap within the roughness) for steps up to
-    // the bound roughContact uses, zeta/k; the explicit normal force with
-    // implicit drag oscillates without bound above about twice it
+    // the lone contact's limit; the explicit normal force with implicit
+    // drag oscillates without bound above a few times it
     const double w = 1e-3;
     double largestStable = 0;
-    for (const double factor : {0.5, 1.0, 1.5, 1.9, 2.1, 3.0, 4.0})
+    for (const double factor : {0.5, 1.0, 1.5, 2.1, 3.0, 4.0, 6.0})
     {
         const double gap = collide(vector3(1, 0, 0), w, factor, 3000);
         const bool stable = std::isfinite(gap) && gap > -roughness;
-        std::cout << "dt = " << factor << " zeta/k: smallest gap "
+        std::cout << "dt = " << factor << " of the limit: smallest gap "
                   << gap/roughness << " roughness, "
                   << (stable ? "stable" : "unstable") << std::endl;
         if (stable && factor > largestStable)
@@ -349,13 +347,115 @@ TEST(fiberContact, measuredStableStepAgainstTheContactStiffness)
         }
         if (factor <= 1)
         {
-            EXPECT_TRUE(stable) << "dt = " << factor << " zeta/k";
+            EXPECT_TRUE(stable) << "dt = " << factor << " of the limit";
         }
     }
     std::cout << "largest stable step measured: " << largestStable
-              << " zeta/k" << std::endl;
+              << " of the limit" << std::endl;
     EXPECT_GE(largestStable, 1.0);
-    EXPECT_LT(largestStable, 4.0);
+    EXPECT_LT(largestStable, 6.0);
+}
+
+namespace
+{
+
+// A row of n inertia-free fibers end to end along x in still fluid, the
+// first pushed forward and the last back by F_c/2, stepped at dt with
+// each fiber's contacts taking its neighbours' last state; returns the
+// mean speed over the last quarter of the steps (zero once at rest)
+double chainSpeed(const int n, const double dt, const int steps)
+{
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const spheroidDrag drag(shape, eta);
+    const localFlow still{vector3::Zero(), vector3::Zero(), tensor3::Zero()};
+    const double Fc = 1e-8;
+    contactParameters p(parameters(Fc));
+    p.friction = 0;
+    p.outerGap = -1;
+    std::vector<bodyState> f;
+    for (int k = 0; k < n; ++k)
+    {
+        f.push_back(fiber(vector3(k*1.1e-4, 0, 0), vector3(1, 0, 0)));
+    }
+    double speed = 0;
+    for (int step = 0; step < steps; ++step)
+    {
+        std::vector<bodyState> next(f);
+        for (int k = 0; k < n; ++k)
+        {
+            fiberMotionSystem system;
+            drag.addTo(system, f[k].axis, still);
+            system.addForce
+            (
+                vector3((k == 0) - (k == n - 1), 0, 0)*0.5*Fc
+            );
+            for (const int m : {k - 1, k + 1})
+            {
+                if (m >= 0 && m < n)
+                {
+                    const vector3 normal(m > k ? 1 : -1, 0, 0);
+                    addFiberContact(system, f[k], f[m], normal, p);
+                }
+            }
+            system.solve(next[k].v, next[k].omega);
+            next[k].centre += dt*next[k].v;
+            next[k].axis = rotateAxis(f[k].axis, next[k].omega, dt);
+        }
+        f = next;
+        if (4*step >= 3*steps)
+        {
+            for (const bodyState& b : f)
+            {
+                speed += b.v.norm()/(n*(steps - 3*steps/4));
+            }
+        }
+    }
+    return speed;
+}
+
+} // End anonymous namespace
+
+
+TEST(fiberContact, chainsSettleAtTheirContactsStepLimit)
+{
+    // A middle fiber of a row touches two others end to end: its limit is
+    // half the row end's, and the row settles at it; at twice it the
+    // explicit springs ring from step to step (they did at the lone
+    // contact's limit in a sheared chained suspension)
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const double k = 1e-8/(2*roughness);
+    const vector3 x(1, 0, 0);
+    const std::vector<contactPoint> middle
+    {
+        {vector3(0.5e-4 + 0.5e-5, 0, 0), x},
+        {vector3(-0.5e-4 - 0.5e-5, 0, 0), -x}
+    };
+    const double dt = contactStepLimit(shape, x, eta, k, middle, false);
+    const double end =
+        contactStepLimit(shape, x, eta, k, {middle[0]}, false);
+    const double lone = loneContactStepLimit(shape, eta, k, false);
+    std::cout << "step limit: middle of a row " << dt << " s, its end "
+              << end << " s, a lone contact anywhere " << lone << " s"
+              << std::endl;
+    EXPECT_NEAR(dt, 0.5*end, 1e-12*dt);
+    EXPECT_LE(lone, end);
+    // Two end-to-end contacts along the axis: the bound 4 k/zeta_axial
+    const double zeta = 6*M_PI*eta*shape.a()*shape.resistance().XA();
+    EXPECT_NEAR(dt, 1.5*zeta/(4*k), 1e-12*dt);
+    const double push = 0.5e-8/zeta;
+    for (const int n : {3, 6, 12})
+    {
+        const double settled = chainSpeed(n, dt, 4000);
+        const double ringing = chainSpeed(n, 2*dt, 4000);
+        std::cout << n << " fibers: mean speed/push speed at the limit "
+                  << settled/push << ", at twice it " << ringing/push
+                  << std::endl;
+        EXPECT_LT(settled, 1e-9*push);
+        if (n > 3)
+        {
+            EXPECT_GT(ringing, 1e-2*push);
+        }
+    }
 }
 
 TEST(fiberContact, pairStressIsTheVirialOverTheCentres)

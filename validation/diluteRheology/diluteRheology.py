@@ -28,8 +28,18 @@ within 2 % of the shear part). One-way, the walls measure the fluid alone
 (eta_eff/eta = 1): the wall measure needs the fibers' stresslet in the
 fluid, which point-force coupling does not give it (README, "Rheology").
 
+The walls: (a) at l/D = 10 and the three scenes of (c) again, two-way
+coupled with the stresslet (l/dx = 0.4), each wall's shear traction
+averaged over the same window. Both walls within 2 % of theory, and within
+1 % of that run's own bulk measure. One deterministic fiber has no
+statistical error to speak of: the block-average error bar is printed for
+the locked fibers (over whole periods of a rotating one the mean is exact
+and blocks would only see the rotation); what separates the walls from
+theory is the fiber sampling its own disturbance, which the two-way
+bulk's departure from the one-way bulk measures (printed).
+
 Writes diluteRheology.png (intrinsic viscosity against K/K_c: theory line,
-measured points) and ends with the verdict line.
+both measures as points with error bars) and ends with the verdict line.
 """
 
 import os
@@ -41,7 +51,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_solver, set_linear_couette  # noqa
 from fiberfoam.jeffery import cox_aspect_ratio, jeffery_period  # noqa: E402
-from fiberfoam.rheology import read_stress  # noqa: E402
+from fiberfoam.rheology import block_mean, read_stress  # noqa
 from fiberfoam.verdict import Verdict  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -172,16 +182,29 @@ class Fiber:
 
 # Measurement --------------------------------------------------------------
 
-def measure(name, fiber, axis, magnetic, window):
-    """The fiber's intrinsic shear, N1, N2 from the solver's bulk stress,
-    averaged over window = (t0, t1) (trapezoid, the ends interpolated);
-    each row holds the step's stress at its midpoint."""
-    case = os.path.join(HERE, "runs", name)
+def window_mean(t, x, window):
+    """Trapezoid mean of x(t) over window = (t0, t1), the ends
+    interpolated."""
+    grid = np.concatenate(([window[0]], t[(t > window[0]) & (t < window[1])],
+                           [window[1]]))
+    return np.trapz(np.interp(grid, t, x), grid) / (window[1] - window[0])
+
+
+def measure(name, fiber, axis, magnetic, window, two_way=False,
+            steady=False):
+    """The fiber's intrinsic shear, N1, N2 from the solver's bulk stress
+    (each row holds the step's stress at its midpoint) and each wall's
+    intrinsic shear (at the step's end) averaged over window, with its
+    block-average error where the state is steady (nan otherwise)."""
+    case = os.path.join(HERE, "runs", name + ("TwoWay" if two_way else ""))
     make_case(os.path.join(HERE, "case"), case,
               [(PROPERTIES, "fibers/diameter", fiber.D),
                (PROPERTIES, "magnetic/type",
                 "magneticCharges" if magnetic else "none"),
                (PROPERTIES, "magnetic/magnetisation/M", fiber.M),
+               (PROPERTIES, "coupling",
+                "{ type twoWay; stresslet true; }" if two_way
+                else "{ type oneWay; }"),
                ("controlDict", "endTime", round(window[1] + 2 * DT, 6)),
                ("controlDict", "deltaT", DT),
                ("controlDict", "writeInterval", 1000)])
@@ -193,38 +216,44 @@ def measure(name, fiber, axis, magnetic, window):
     set_linear_couette(case)
     run_solver(case)
     c, eta = read_stress(case)
-    t = c["t"] - 0.5 * DT
-    grid = np.concatenate(([window[0]], t[(t > window[0]) & (t < window[1])],
-                           [window[1]]))
     phi = np.pi * fiber.D**2 / 4 * L_FIBER / 1e-9
     scale = eta * c["gammaDot"] * phi
     series = [c["total_xz"] / scale,
               (c["total_xx"] - c["total_zz"]) / scale,
               (c["total_zz"] - c["total_yy"]) / scale]
-    mean = [np.trapz(np.interp(grid, t, x), grid) / (window[1] - window[0])
-            for x in series]
-    walls = [np.mean(c[w][-10:] / (eta * c["gammaDot"][-10:]))
-             for w in ("wallBottom_xz", "wallTop_xz")]
-    return np.array(mean), walls
+    bulk = np.array([window_mean(c["t"] - 0.5 * DT, x, window)
+                     for x in series])
+    inside = (c["t"] >= window[0]) & (c["t"] <= window[1])
+    walls = []
+    for wall in ("wallBottom_xz", "wallTop_xz"):
+        x = (c[wall] / (eta * c["gammaDot"]) - 1) / phi
+        # A block error only where the state is steady: over whole periods
+        # of a rotating fiber the mean is exact, its blocks are not
+        walls.append((window_mean(c["t"], x, window),
+                      block_mean(x[inside], DT)[1] if steady else np.nan))
+    return bulk, walls
 
 
 def main():
     result = Verdict("diluteRheology")
-    rows = []
+    rows, wallRows = [], []
     print(f"{'scene':>22} {'[eta] measured':>15} {'theory':>10} "
           f"{'error':>9} {'N1 meas':>9} {'theory':>9} {'N2 meas':>9} "
           f"{'theory':>9}")
 
-    def compare(label, fiber, axis, magnetic, window, theory):
-        measured, walls = measure(label.replace(" ", "").replace("/", "")
-                                  .replace("=", ""), fiber, axis, magnetic,
-                                  window)
+    def compare(label, fiber, axis, magnetic, window, theory, walls=False):
+        name = label.replace(" ", "").replace("/", "").replace("=", "")
+        measured, oneWayWalls = measure(name, fiber, axis, magnetic, window)
         error = abs(measured[0] / theory[0] - 1)
         normal = np.max(np.abs(measured[1:] - theory[1:])) / abs(theory[0])
-        rows.append((label, measured, theory, error, normal, walls))
+        rows.append((label, measured, theory, error, normal, oneWayWalls))
         print(f"{label:>22} {measured[0]:15.5f} {theory[0]:10.5f} "
               f"{error:9.2e} {measured[1]:9.4f} {theory[1]:9.4f} "
               f"{measured[2]:9.4f} {theory[2]:9.4f}")
+        if walls:
+            bulk, wall = measure(name, fiber, axis, magnetic, window, True,
+                                 steady=fiber.K >= fiber.Kc)
+            wallRows.append((label, theory[0], measured[0], bulk[0], wall))
         return measured
 
     # (a) in-plane Jeffery orbits, two periods from the flow direction
@@ -232,7 +261,7 @@ def main():
         fiber = Fiber(rc)
         T = jeffery_period(GAMMA_DOT, fiber.re)
         compare(f"in-plane l/D = {rc}", fiber, (1, 0, 0), False,
-                (0, T), fiber.in_plane_average())
+                (0, T), fiber.in_plane_average(), walls=rc == 10)
     # (b) log-rolling and a 3D orbit, l/D = 10
     fiber = Fiber(10)
     T = jeffery_period(GAMMA_DOT, fiber.re)
@@ -252,17 +281,35 @@ def main():
             window = (5.0, 6.0)
         theory = fiber.in_plane_average()
         field[ratio] = (compare(f"field K/K_c = {ratio:g}", fiber,
-                                (1, 0, 0), True, window, theory), theory)
+                                (1, 0, 0), True, window, theory, walls=True),
+                        theory)
 
     worst = max(r[3] for r in rows)
     worst_normal = max(r[4] for r in rows)
-    walls = max(abs(w - 1) for r in rows for w in r[5])
-    print(f"\none-way, the walls measure the fluid alone: largest "
-          f"|eta_wall/eta - 1| = {walls:.2e}")
+    oneWay = max(abs(w[0]) for r in rows for w in r[5])
+    print(f"\none-way, the walls measure the fluid alone: largest wall "
+          f"(eta_eff/eta - 1)/phi = {oneWay:.2e}")
     result.check("intrinsic viscosity max relative error", worst, TOLERANCE,
                  worst <= TOLERANCE)
     result.check("normal-stress differences max error over the shear part",
                  worst_normal, TOLERANCE, worst_normal <= TOLERANCE)
+
+    print(f"\ntwo-way with the stresslet, (eta_eff/eta - 1)/phi:\n"
+          f"{'scene':>22} {'theory':>9} {'one-way bulk':>12} "
+          f"{'two-way bulk':>12} {'still wall':>20} {'moving wall':>20} "
+          f"{'wall error':>10}")
+    worstWall = worstBulk = 0
+    for label, theory, oneWayBulk, bulk, wall in wallRows:
+        error = max(abs(w[0] / theory - 1) for w in wall)
+        worstWall = max(worstWall, error)
+        worstBulk = max(worstBulk, max(abs(w[0] / bulk - 1) for w in wall))
+        print(f"{label:>22} {theory:9.4f} {oneWayBulk:12.4f} {bulk:12.4f} "
+              + " ".join(f"{w[0]:10.4f} +-{w[1]:7.1e}" for w in wall)
+              + f" {error:10.2e}")
+    result.check("walls (two-way, stresslet) max relative error against "
+                 "theory", worstWall, TOLERANCE, worstWall <= TOLERANCE)
+    result.check("walls against the same run's bulk, max relative "
+                 "difference", worstBulk, 0.01, worstBulk <= 0.01)
 
     import matplotlib
     matplotlib.use("Agg")
@@ -274,7 +321,12 @@ def main():
             lw=2, alpha=0.6, label="theory (in-plane, l/D = 10)")
     ax.plot([0] + list(field), [rows[0][1][0]]
             + [m[0] for m, _ in field.values()], "o",
-            label="fiberFoam, bulk stress")
+            label="fiberFoam, bulk stress (one-way)")
+    for index, (side, marker) in enumerate((("still", "v"), ("moving", "^"))):
+        ax.errorbar([0] + list(field), [r[4][index][0] for r in wallRows],
+                    np.nan_to_num([2 * r[4][index][1] for r in wallRows]),
+                    fmt=marker, mfc="none", capsize=3,
+                    label=f"{side} wall (two-way, stresslet; 2 sigma)")
     ax.set_xlabel("K/K_c (field along the gradient)")
     ax.set_ylabel("(eta_eff/eta - 1)/phi")
     ax.set_title("Dilute magnetic fibers: particle viscosity")

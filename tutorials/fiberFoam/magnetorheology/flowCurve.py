@@ -5,16 +5,21 @@ the vorticity axis (y) (walls without images: a field along them is not
 the images' field), and without a field.
 
 Each run is the tutorial's case (80 fibers, phi = 0.5 %, H0 = 1000 A/m)
-at the shear rate gammaDot (Uwall = gammaDot Lz), 6 s, two runs at a time
-on the two cores, in flowCurve/<name>. The Mason number is
-Mn = eta gammaDot/(mu0 M^2) (M = 4.7e4 A/m at this H0). Prints per run
+at the shear rate gammaDot (Uwall = gammaDot Lz) over the same strain
+(deltaT 5 ms, or 5 ms/gammaDot above 1 1/s), measured over its second part,
+two runs at a time on the two cores, in flowCurve/<name>. The Mason number
+is Mn = eta gammaDot/(mu0 M^2) (M = 4.7e4 A/m at this H0). Prints per run
 eta_eff/eta (bulk and walls, error bars), N1, N2 over eta gammaDot, <pp>'s
 diagonal and the chains (number, mean length in fibers); per field
-direction the exponent Delta of the shear stress Sigma = eta_eff gammaDot
-~ gammaDot^(1 - Delta), fitted over the shear rates; writes flowCurve.png.
-A script whose output the README quotes, not a test (about 8 minutes).
+direction the exponent Delta of the fibers' excess stress
+(eta_eff - eta_none) gammaDot ~ gammaDot^(1 - Delta), fitted where the
+field dominates (excess above 10 times the field-free one); writes
+flowCurve.png. A script whose output the README quotes, not a test (about
+25 minutes on two cores with the default rates; the cost of each run is
+printed).
 
-Usage: ./flowCurve.py [--rates 0.3 1 3] [--endTime 6]
+Usage: ./flowCurve.py [--gradient 0.3 1 ...] [--flow ...] [--vorticity ...]
+                      [--none ...] [--strain 6] [--from 2] [--jobs 2]
 """
 
 import argparse
@@ -22,6 +27,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -35,9 +41,11 @@ PROPERTIES = "constant/fiberCloudProperties"
 MU0, M, L, LENGTH, D = 4e-7 * np.pi, 46979.5, 5e-4, 1e-4, 1e-5
 FIELDS = {"gradient": "(0 0 1)", "flow": "(1 0 0)", "vorticity": "(0 1 0)",
           "none": None}
+RATES = {"gradient": (0.3, 1, 3, 10, 30, 100), "flow": (1, 10),
+         "vorticity": (1, 10), "none": (1,)}
 
 
-def prepare(name, field, rate, end):
+def prepare(name, field, rate, strain):
     case = os.path.join(HERE, "flowCurve", name)
     shutil.rmtree(case, ignore_errors=True)
     os.makedirs(case)
@@ -45,6 +53,8 @@ def prepare(name, field, rate, end):
         shutil.copytree(os.path.join(HERE, d), os.path.join(case, d))
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     set_entry(case, "caseParameters", "Uwall", rate * L)
+    end = strain / rate
+    set_entry(case, "controlDict", "deltaT", 0.005 / max(rate, 1))
     set_entry(case, "controlDict", "endTime", end)
     set_entry(case, "controlDict", "writeInterval", end)
     if FIELDS[field] is None:
@@ -60,83 +70,120 @@ def start(case):
     log = open(os.path.join(case, "log.fiberFoam"), "w")
     subprocess.run(["blockMesh"], cwd=case, capture_output=True, check=True)
     return subprocess.Popen(["fiberFoam"], cwd=case, stdout=log,
-                            stderr=subprocess.STDOUT)
+                            stderr=subprocess.STDOUT), time.time()
 
 
-def measure(case, end):
-    r = steady_viscosity(case, start=0.5 * end)
+def measure(case, begin):
+    r = steady_viscosity(case, start=begin)
     c, _ = read_stress(case)
-    steady = c["t"] >= 0.5 * end
+    steady = c["t"] >= begin
     pp = [c[f"pp_{k}"][steady].mean() for k in ("xx", "yy", "zz")]
     t, centres, axes = read_frames(os.path.join(
         case, "postProcessing", "fiberCloud", "0", "fiberHistory.dat"))
     stats = [chain_statistics(ci, ai, LENGTH, D, np.array([L, L]))
-             for ti, ci, ai in zip(t, centres, axes) if ti >= 0.5 * end]
+             for ti, ci, ai in zip(t, centres, axes) if ti >= begin]
     return r, pp, np.mean([s["chains"] for s in stats]), \
         np.mean([s["mean"] for s in stats])
 
 
+def fit_delta(rows, none):
+    """Delta of the excess stress (eta_eff - eta_none) gammaDot ~
+    gammaDot^(1 - Delta) over the rows where the field dominates, and the
+    rates it used (None with fewer than two)."""
+    dominated = [(rate, eta[0] - none) for rate, _, eta, _ in rows
+                 if eta[0] - 1 > 10 * (none - 1)]
+    if len(dominated) < 2:
+        return None, []
+    rate = np.array([d[0] for d in dominated])
+    slope = np.polyfit(np.log(rate), np.log(rate * [d[1] for d in dominated]),
+                       1)[0]
+    return 1 - slope, list(rate)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--rates", type=float, nargs="+",
-                        default=(0.3, 1.0, 3.0))
-    parser.add_argument("--endTime", type=float, default=6.0)
+    for field in FIELDS:
+        parser.add_argument(f"--{field}", type=float, nargs="*",
+                            default=RATES[field], metavar="RATE",
+                            help=f"shear rates [1/s] (default {RATES[field]})")
+    parser.add_argument("--strain", type=float, default=6.0,
+                        help="strain each run covers (default 6)")
+    parser.add_argument("--from", dest="begin", type=float, default=2.0,
+                        help="strain where the measure starts (default 2)")
+    parser.add_argument("--jobs", type=int, default=2,
+                        help="runs at a time (default 2)")
     args = parser.parse_args()
+    if not 0 < args.begin < args.strain or args.jobs < 1 or any(
+            rate <= 0 for field in FIELDS for rate in getattr(args, field)):
+        parser.error("need shear rates > 0, 0 < --from < --strain, --jobs > 0")
+    if not args.none:
+        parser.error("--none needs a rate: the field-free viscosity is the "
+                     "reference of Delta's fit")
 
     runs = [(f"{field}_{rate:g}", field, rate) for field in FIELDS
-            for rate in (args.rates if FIELDS[field] else args.rates[1:2])]
-    cases = {name: prepare(name, field, rate, args.endTime)
+            for rate in getattr(args, field)]
+    cases = {name: prepare(name, field, rate, args.strain)
              for name, field, rate in runs}
-    pending = list(cases)
-    running = []
+    # The slowest (lowest rate) first, so the two cores finish together
+    pending = sorted(cases, key=lambda name: dict(
+        (n, r) for n, _, r in runs)[name])
+    running, cost = [], {}
     while pending or running:
-        while pending and len(running) < 2:
+        while pending and len(running) < args.jobs:
             name = pending.pop(0)
-            running.append((name, start(cases[name])))
-        name, process = running.pop(0)
+            running.append((name, *start(cases[name])))
+        name, process, begun = running.pop(0)
         if process.wait() != 0:
             sys.exit(f"flowCurve: {name} failed, see "
                      f"{cases[name]}/log.fiberFoam")
+        cost[name] = time.time() - begun
+        print(f"flowCurve: {name} done in {cost[name]:.0f} s", flush=True)
 
     print(f"{'field':>10} {'gammaDot':>8} {'Mn':>9} {'bulk':>16} "
           f"{'still wall':>16} {'moving wall':>16} {'N1':>7} {'N2':>7} "
-          f"{'ppxx':>5} {'ppyy':>5} {'ppzz':>5} {'chains':>6} {'length':>6}")
+          f"{'ppxx':>5} {'ppyy':>5} {'ppzz':>5} {'chains':>6} {'length':>6} "
+          f"{'cost s':>6}")
     curves = {}
     for name, field, rate in runs:
-        r, pp, chains, length = measure(cases[name], args.endTime)
+        r, pp, chains, length = measure(cases[name], args.begin / rate)
         mn = 0.096 * rate / (MU0 * M**2) if FIELDS[field] else np.inf
-        curves.setdefault(field, []).append((rate, mn, r["bulk"]))
+        curves.setdefault(field, []).append((rate, mn, r["bulk"], chains))
         cell = lambda key: f"{r[key][0]:8.4f} +-{r[key][1]:6.4f}"  # noqa
         print(f"{field:>10} {rate:8g} {mn:9.2e} {cell('bulk')} "
               f"{cell('wallBottom')} {cell('wallTop')} {r['N1'][0]:7.3f} "
               f"{r['N2'][0]:7.3f} {pp[0]:5.2f} {pp[1]:5.2f} {pp[2]:5.2f} "
-              f"{chains:6.1f} {length:6.2f}")
+              f"{chains:6.1f} {length:6.2f} {cost[name]:6.0f}")
+    none = np.mean([row[2][0] for row in curves["none"]])
     for field, rows in curves.items():
-        if len(rows) > 1:
-            rate = np.array([row[0] for row in rows])
-            stress = np.array([row[2][0] * row[0] for row in rows])
-            slope = np.polyfit(np.log(rate), np.log(stress), 1)[0]
-            print(f"{field}: Sigma ~ gammaDot^{slope:.3f}, Delta = "
-                  f"{1 - slope:.3f}")
+        if FIELDS[field] is None:
+            continue
+        delta, used = fit_delta(rows, none)
+        print(f"{field}: " + (
+            f"(eta_eff - eta_none) gammaDot ~ gammaDot^{1 - delta:.3f}, "
+            f"Delta = {delta:.3f} over gammaDot = {used}" if used else
+            "the field dominates at fewer than two rates: no Delta"))
+    print(f"cost: {sum(cost.values()):.0f} s of runs")
 
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+    ax.axhline(none, color="k", lw=1, ls="--", label="no field")
     for field, rows in curves.items():
         if FIELDS[field] is None:
-            ax.axhline(rows[0][2][0], color="k", lw=1, ls="--",
-                       label="no field")
             continue
         mn = [row[1] for row in rows]
         ax.errorbar(mn, [row[2][0] for row in rows],
                     [2 * row[2][1] for row in rows], marker="o", capsize=3,
                     label=f"field along the {field}")
+        bx.plot(mn, [row[3] for row in rows], marker="o")
     ax.set_xscale("log")
-    ax.set_xlabel("Mn = eta gammaDot/(mu0 M^2)")
-    ax.set_ylabel("eta_eff/eta (bulk)")
-    ax.set_title("magnetorheology: phi = 0.5 %, l/D = 10")
+    ax.set_yscale("log")
+    ax.set_ylabel("eta_eff/eta (bulk, 2 sigma)")
+    ax.set_title("magnetorheology: phi = 0.5 %, l/D = 10, 80 fibers")
     ax.legend()
+    bx.set_xlabel("Mn = eta gammaDot/(mu0 M^2)")
+    bx.set_ylabel("chains (of 2 or more fibers)")
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "flowCurve.png"), dpi=110)
     print(f"plot: {os.path.join(HERE, 'flowCurve.png')}")

@@ -357,7 +357,11 @@ void Foam::fiberCloud::printScene() const
         << "    volume fraction           " << phi << nl
         << "    n l^3                     " << nl3 << nl
         << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl;
-    printStepLimit("contact: largest stable dt ", contact_->maxDeltaT());
+    printStepLimit
+    (
+        "contact: largest stable dt of a lone contact ",
+        contact_->maxDeltaT()
+    );
     printStepLimit
     (
         "field torque: largest monotone dt 2/K ", magnetic_->maxDeltaT()

@@ -242,6 +242,7 @@ public:
             scalar fiberLength() const { return length_; }
             scalar fiberDiameter() const { return diameter_; }
             scalar fiberDensity() const { return density_; }
+            bool particleInertia() const { return particleInertia_; }
 
             //- Total fiber count on all processors
             label nFibers() const;

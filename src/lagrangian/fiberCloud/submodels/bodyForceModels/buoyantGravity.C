@@ -10,6 +10,7 @@ License
 #include "buoyantGravity.H"
 #include "fiberCloud.H"
 #include "eigenConversion.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -34,7 +35,9 @@ Foam::bodyForceModels::buoyantGravity::buoyantGravity
 :
     bodyForceModel(dict, cloud),
     g_(dict.get<vector>("g"))
-{}
+{
+    warnUnknownKeys(dict, {"type", "g"});
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -162,7 +162,10 @@ Foam::contactModels::roughContact::roughContact
     forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
     procBoxes_(Pstream::nProcs()),
     touching_(0),
-    smallestGap_(GREAT)
+    smallestGap_(GREAT),
+    mostContacts_(0),
+    stepLimit_(GREAT),
+    contactsNear_(true)
 {
     warnUnknownKeys
     (
@@ -244,21 +247,29 @@ Foam::contactModels::roughContact::roughContact
 
 Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
 {
-    const fiberCore::fiberShape shape
-    (
-        cloud_.fiberLength(), cloud_.fiberDiameter(), cloud_.fiberDensity()
-    );
-    const scalar k = parameters_.forceScale/(2*parameters_.roughness);
-    if (k <= 0)
+    if (!contactsNear_)
     {
-        return GREAT;
+        return stepLimit_;
     }
-    // Drag against a contact force: translation, and rotation about the
-    // centre with the force at an end (lever a)
-    const fiberCore::spheroidResistance& r = shape.resistance();
-    const scalar zeta = M_PI*cloud_.fluidViscosity()*shape.a()
-       *min(6*min(r.XA(), r.YA()), 8*r.YC());
-    return max(zeta/k, std::sqrt(shape.mass()/k));
+    return min
+    (
+        stepLimit_,
+        fiberCore::loneContactStepLimit
+        (
+            fiberCore::fiberShape
+            (
+                cloud_.fiberLength(), cloud_.fiberDiameter(),
+                cloud_.fiberDensity()
+            ),
+            cloud_.fluidViscosity(), stiffness(), cloud_.particleInertia()
+        )
+    );
+}
+
+
+Foam::scalar Foam::contactModels::roughContact::stiffness() const
+{
+    return parameters_.forceScale/(2*parameters_.roughness);
 }
 
 
@@ -316,11 +327,24 @@ void Foam::contactModels::roughContact::update()
     near_.clear();
     touching_ = 0;
     smallestGap_ = GREAT;
+    label mostContacts = 0;
+    stepLimit_ = GREAT;
+    // Contacts within a roughness of the normal law's reach count for the
+    // step limit; a lone contact's limit holds where one may form within
+    // the fluid step at the bodies' present speeds
+    const scalar engaged = 2*parameters_.roughness;
+    const scalar dt = cloud_.mesh().time().deltaTValue();
+    auto closing = [&](const fiberCore::bodyState& b)
+    {
+        return dt*(b.v.norm() + 0.5*(b.length + b.diameter)*b.omega.norm());
+    };
+    contactsNear_ = false;
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
     for (label k = 0; k < nLocal; ++k)
     {
         const fiberCore::bodyState& i = states_[k];
         std::vector<label>& list = near_(ids_[k]);
+        std::vector<fiberCore::contactPoint> contacts;
         for (const int m : bins_->neighbours(i.centre))
         {
             if (ids_[m] == ids_[k])
@@ -332,15 +356,27 @@ void Foam::contactModels::roughContact::update()
             (
                 i.centre + bins_->minimumImage(j.centre - i.centre)
             );
-            const scalar gap = fiberCore::segmentDistance
+            const fiberCore::closestPoints closest = fiberCore::segmentDistance
             (
                 i.centre, i.axis, i.length, cj, j.axis, j.length
-            ).g.norm() - 0.5*(i.diameter + j.diameter);
+            );
+            const scalar gap =
+                closest.g.norm() - 0.5*(i.diameter + j.diameter);
             if (gap < range)
             {
                 list.push_back(m);
                 smallestGap_ = min(smallestGap_, gap/i.diameter);
                 touching_ += gap < parameters_.roughness;
+            }
+            contactsNear_ = contactsNear_
+             || gap < parameters_.roughness + closing(i) + closing(j);
+            if (gap < engaged && closest.g.norm() > 0)
+            {
+                contacts.push_back
+                ({
+                    closest.si*i.axis + 0.5*closest.g,
+                    closest.g.normalized()
+                });
             }
         }
         for (const scalar s : {-0.5, 0.5})
@@ -349,8 +385,36 @@ void Foam::contactModels::roughContact::update()
             const scalar gap = min(z - cloud_.box().zMin(),
                 cloud_.box().zMax() - z) - 0.5*i.diameter;
             smallestGap_ = min(smallestGap_, gap/i.diameter);
+            contactsNear_ = contactsNear_
+             || gap < parameters_.roughness + closing(i);
+            if (gap < engaged)
+            {
+                const scalar side =
+                    z < 0.5*(cloud_.box().zMin() + cloud_.box().zMax())
+                  ? -1 : 1;
+                const fiberCore::vector3 normal(0, 0, side);
+                contacts.push_back
+                ({
+                    s*i.length*i.axis + 0.5*i.diameter*normal, normal
+                });
+            }
         }
+        mostContacts = max(mostContacts, label(contacts.size()));
+        stepLimit_ = min
+        (
+            stepLimit_,
+            fiberCore::contactStepLimit
+            (
+                fiberCore::fiberShape(i.length, i.diameter,
+                    cloud_.fiberDensity()),
+                i.axis, cloud_.fluidViscosity(), stiffness(), contacts,
+                cloud_.particleInertia()
+            )
+        );
     }
+    mostContacts_ = returnReduce(mostContacts, maxOp<label>());
+    reduce(stepLimit_, minOp<scalar>());
+    reduce(contactsNear_, orOp<bool>());
 }
 
 
@@ -442,7 +506,7 @@ void Foam::contactModels::roughContact::report() const
         << returnReduce(touching_, sumOp<label>())/2 << " touching pairs,"
         << " smallest gap/D " << returnReduce(smallestGap_, minOp<scalar>())
         << " (roughness/D " << parameters_.roughness/cloud_.fiberDiameter()
-        << ")" << endl;
+        << "), at most " << mostContacts_ << " contacts on a fiber" << endl;
 }
 
 

@@ -29,9 +29,11 @@ Description
     local fibers and a halo of the other processors' fibers near this
     processor's domain, with periodic images across the cyclic faces.
 
-    The normal law's linear branch has stiffness F_c/(2 delta); explicit in
-    the positions, it needs dt below about zeta/k (zeta the fiber's
-    smallest drag coefficient) or sqrt(m/k) without drag: maxDeltaT().
+    The normal law's linear branch has stiffness k = F_c/(2 delta); explicit
+    in the positions, it is stable (damped) only below the step of
+    fiberCore::contactStepLimit over each fiber's contacts (those within
+    two roughnesses), and, where a contact may form within the fluid step
+    at the bodies' present speeds, of loneContactStepLimit: maxDeltaT().
 
     \verbatim
         contact
@@ -111,12 +113,25 @@ class roughContact
         label touching_;
         scalar smallestGap_;
 
+        //- The most bodies (fibers and walls) any fiber touches this step
+        label mostContacts_;
+
+        //- The contacts' step limit this step (fiberCore::contactStepLimit)
+        scalar stepLimit_;
+
+        //- Whether a contact may form within the fluid step (the bodies'
+        //  gaps against their speeds; true before the first update)
+        bool contactsNear_;
+
 
     // Private Member Functions
 
         //- F_c and w* from the cloud's last mean slip, floored by the
         //  reference velocity
         void setForceScale();
+
+        //- The normal law's stiffness F_c/(2 delta)
+        scalar stiffness() const;
 
         static fiberCore::bodyState state(const fiberParticle& p);
 

@@ -9,6 +9,7 @@ License
 
 #include "oneWayCoupling.H"
 #include "fiberCloud.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -44,7 +45,9 @@ Foam::couplingModels::oneWayCoupling::oneWayCoupling
         cloud.mesh(),
         dimensionedScalar(inv(dimTime), Zero)
     )
-{}
+{
+    warnUnknownKeys(dict, {"type"});
+}
 
 
 // ************************************************************************* //

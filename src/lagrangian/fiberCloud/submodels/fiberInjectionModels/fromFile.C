@@ -10,6 +10,7 @@ License
 #include "fromFile.H"
 #include "fiberCloud.H"
 #include "IOdictionary.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -34,7 +35,9 @@ Foam::fiberInjectionModels::fromFile::fromFile
 :
     fiberInjectionModel(dict, cloud),
     file_(dict.getOrDefault<fileName>("file", "constant/fiberPositions"))
-{}
+{
+    warnUnknownKeys(dict, {"type", "file"});
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -11,6 +11,7 @@ License
 #include "fiberCloud.H"
 #include "fiberPacking.H"
 #include "Random.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -45,6 +46,11 @@ Foam::fiberInjectionModels::randomPlacement::randomPlacement
     maxAttempts_(dict.getOrDefault<label>("maxAttempts", 1000)),
     axis_(Zero)
 {
+    warnUnknownKeys
+    (
+        dict,
+        {"type", "number", "volumeFraction", "seed", "maxAttempts", "axis"}
+    );
     const bool byNumber = dict.found("number");
     const bool byFraction = dict.found("volumeFraction");
     if (byNumber == byFraction)

@@ -10,6 +10,7 @@ License
 #include "spheroidHydrodynamics.H"
 #include "fiberCloud.H"
 #include "spheroidStresslet.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -38,7 +39,9 @@ Foam::hydrodynamicModels::spheroidHydrodynamics::spheroidHydrodynamics
 )
 :
     hydrodynamicModel(dict, cloud)
-{}
+{
+    warnUnknownKeys(dict, {"type"});
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -10,6 +10,7 @@ License
 #include "interpolationSampling.H"
 #include "fiberCloud.H"
 #include "fvcGrad.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -41,7 +42,9 @@ Foam::samplingModels::interpolationSampling::interpolationSampling
     UScheme_(dict.get<word>("U")),
     gradUScheme_(dict.get<word>("gradU")),
     timeIndex_(-1)
-{}
+{
+    warnUnknownKeys(dict, {"type", "U", "gradU"});
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -12,6 +12,7 @@ License
 #include "eigenConversion.H"
 #include "fvcGrad.H"
 #include "PstreamBuffers.H"
+#include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -51,7 +52,9 @@ Foam::samplingModels::latticeSampling::latticeSampling
     samplingModel(dict, cloud),
     kernel_(cloud.box().kernel()),
     timeIndex_(-1)
-{}
+{
+    warnUnknownKeys(dict, {"type"});
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
