@@ -21,6 +21,23 @@ import re
 import numpy as np
 
 
+MU0 = 4e-7 * np.pi
+
+
+def log_magnetisation(case):
+    """M and H0 [A/m] from the case's log.fiberFoam ((0, 0) without a
+    field)."""
+    with open(os.path.join(case, "log.fiberFoam")) as f:
+        found = re.search(r"magnetisation M = (\S+) A/m at H0 = (\S+) A/m",
+                          f.read())
+    return (float(found.group(1)), float(found.group(2))) if found else (0, 0)
+
+
+def mason_number(eta, gamma_dot, M):
+    """Mn = eta gammaDot/(mu0 M^2) (inf without a field)."""
+    return eta * gamma_dot / (MU0 * M**2) if M > 0 else np.inf
+
+
 def read_stress(path):
     """Columns of a stress.dat (or of every stress.dat of a case, in time
     order, restarts appended): a dict of arrays keyed by the header, and
@@ -36,7 +53,9 @@ def read_stress(path):
     else:
         files = [path]
     names, eta, blocks = None, None, []
-    for f in files:
+    starts = [float(os.path.basename(os.path.dirname(f))) for f in files] \
+        if len(files) > 1 else []
+    for index, f in enumerate(files):
         with open(f) as stream:
             for line in stream:
                 if not line.startswith("#"):
@@ -47,15 +66,18 @@ def read_stress(path):
                 if line.startswith("# t "):
                     names = line[1:].split()
         data = np.loadtxt(f, comments="#", ndmin=2)
+        # A run restarted from t0 replaces what an earlier run wrote after
+        # t0 (an abandoned continuation, or the steps a kill lost)
+        if index + 1 < len(starts) and data.size:
+            data = data[data[:, 0] <= starts[index + 1] + 1e-12 * max(
+                1.0, abs(starts[index + 1]))]
         if data.size:
             blocks.append(data)
     if names is None or eta is None:
         raise ValueError(f"{files[0]}: not a stress.dat (no header)")
     data = np.vstack(blocks)
-    # A restart repeats no step: keep the last row written for each time
-    reverse = data[::-1]
-    _, last = np.unique(reverse[:, 0], return_index=True)
-    data = reverse[last]
+    if np.any(np.diff(data[:, 0]) <= 0):
+        raise ValueError(f"{path}: the stress.dat files overlap in time")
     columns = {name: data[:, i] for i, name in enumerate(names)}
     return columns, eta
 
@@ -103,6 +125,9 @@ def steady_viscosity(path, start=None):
     and 'tau' (the largest correlation time found), 't' (the window)."""
     c, eta = read_stress(path)
     t = c["t"]
+    if not np.all(c["gammaDot"] > 0):
+        raise ValueError(f"{path}: the shear rate is zero in some rows: a "
+                         "viscosity needs a sheared box (Uwall > 0)")
     if start is None:
         start = t[0] + 0.5 * (t[-1] - t[0])
     keep = t >= start

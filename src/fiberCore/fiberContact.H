@@ -167,13 +167,15 @@ struct contactPoint
 //  at r' to the velocity at r (T, R the drag tensors); the springs'
 //  stiffest mode is at most
 //      lambda = 2 k max_c sum_c' |n_c.Q(r_c, r_c') n_c'|
-//  (Gershgorin over the contacts; 2 for the partner's own share). dt =
-//  1.5/lambda damps every mode at least by half a step (forward Euler is
-//  stable to 2/lambda); with inertia, the larger of that and
-//  1.5/sqrt(lambda_m), lambda_m the same bound with the inverse mass and
-//  inertia for Q. A fiber that touches two others end to end gets half
-//  the step of one that touches one: a single contact's step let such
-//  chains ring from sub-step to sub-step.
+//  (Gershgorin over the contacts; 2 for the partner's own share, which a
+//  wall does not take: conservative there). dt = 1.5/lambda damps every
+//  drag-held mode at least by half a step (forward Euler is stable to
+//  2/lambda); with inertia, the larger of that and 1.5/sqrt(lambda_m),
+//  lambda_m the same bound with the inverse mass and inertia for Q, which
+//  is stable (omega dt below 2) but undamped without drag. A fiber that
+//  touches two others end to end gets half the step of one that touches
+//  one: a single contact's step let such chains ring from sub-step to
+//  sub-step.
 double contactStepLimit
 (
     const fiberShape& shape,

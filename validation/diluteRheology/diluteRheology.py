@@ -23,15 +23,15 @@ eta gammaDot phi, phi the cylinder's volume fraction:
   (c) the field along the gradient at K/K_c = 0.5 (rotating, averaged over
       its period) and 1.5, 3 (locked), l/D = 10.
 
-Each within 2 % of theory (the shear part; the normal-stress differences
-within 2 % of the shear part). One-way, the walls measure the fluid alone
+Each within 1e-3 of theory (the shear part; the normal-stress differences
+within 1e-3 of the shear part). One-way, the walls measure the fluid alone
 (eta_eff/eta = 1): the wall measure needs the fibers' stresslet in the
 fluid, which point-force coupling does not give it (README, "Rheology").
 
 The walls: (a) at l/D = 10 and the three scenes of (c) again, two-way
 coupled with the stresslet (l/dx = 0.4), each wall's shear traction
-averaged over the same window. Both walls within 2 % of theory, and within
-1 % of that run's own bulk measure. One deterministic fiber has no
+averaged over the same window. Both walls within 5e-3 of theory, and
+within 2e-3 of that run's own bulk measure. One deterministic fiber has no
 statistical error to speak of: the block-average error bar is printed for
 the locked fibers (over whole periods of a rotating one the mean is exact
 and blocks would only see the rotation); what separates the walls from
@@ -58,7 +58,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 GAMMA_DOT, L_FIBER, ETA, H0, DT = 10.0, 1e-4, 0.096, 1000.0, 0.005
 MU0 = 4e-7 * np.pi
-TOLERANCE = 0.02
+# The measurement is deterministic and errs by 1.4e-4 (bulk), 9.2e-4
+# (walls, the fiber's own disturbance); a 2 % tolerance would pass a
+# missing resistance function (Z^M alone is 1.2 % at l/D = 20)
+TOLERANCE, WALL_TOLERANCE, WALL_BULK_TOLERANCE = 1e-3, 5e-3, 2e-3
 EPS = np.zeros((3, 3, 3))
 EPS[0, 1, 2] = EPS[1, 2, 0] = EPS[2, 0, 1] = 1
 EPS[0, 2, 1] = EPS[2, 1, 0] = EPS[1, 0, 2] = -1
@@ -307,9 +310,11 @@ def main():
               + " ".join(f"{w[0]:10.4f} +-{w[1]:7.1e}" for w in wall)
               + f" {error:10.2e}")
     result.check("walls (two-way, stresslet) max relative error against "
-                 "theory", worstWall, TOLERANCE, worstWall <= TOLERANCE)
+                 "theory", worstWall, WALL_TOLERANCE,
+                 worstWall <= WALL_TOLERANCE)
     result.check("walls against the same run's bulk, max relative "
-                 "difference", worstBulk, 0.01, worstBulk <= 0.01)
+                 "difference", worstBulk, WALL_BULK_TOLERANCE,
+                 worstBulk <= WALL_BULK_TOLERANCE)
 
     import matplotlib
     matplotlib.use("Agg")

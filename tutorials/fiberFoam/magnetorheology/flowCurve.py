@@ -34,15 +34,21 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.chains import chain_statistics, read_frames  # noqa: E402
 from fiberfoam.foamFields import set_entry  # noqa: E402
-from fiberfoam.rheology import read_stress, steady_viscosity  # noqa: E402
+from fiberfoam.rheology import (  # noqa: E402
+    log_magnetisation, mason_number, read_stress, steady_viscosity)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
-MU0, M, L, LENGTH, D = 4e-7 * np.pi, 46979.5, 5e-4, 1e-4, 1e-5
+L, LENGTH, D, DELTA_T = 5e-4, 1e-4, 1e-5, 0.005
 FIELDS = {"gradient": "(0 0 1)", "flow": "(1 0 0)", "vorticity": "(0 1 0)",
           "none": None}
 RATES = {"gradient": (0.3, 1, 3, 10, 30, 100), "flow": (1, 10),
          "vorticity": (1, 10), "none": (1,)}
+
+
+def step(rate):
+    """The fluid step at a shear rate: 5 ms, or 5 ms/gammaDot above 1."""
+    return DELTA_T / max(rate, 1)
 
 
 def prepare(name, field, rate, strain):
@@ -54,7 +60,7 @@ def prepare(name, field, rate, strain):
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
     set_entry(case, "caseParameters", "Uwall", rate * L)
     end = strain / rate
-    set_entry(case, "controlDict", "deltaT", 0.005 / max(rate, 1))
+    set_entry(case, "controlDict", "deltaT", step(rate))
     set_entry(case, "controlDict", "endTime", end)
     set_entry(case, "controlDict", "writeInterval", end)
     if FIELDS[field] is None:
@@ -114,8 +120,19 @@ def main():
                         help="runs at a time (default 2)")
     args = parser.parse_args()
     if not 0 < args.begin < args.strain or args.jobs < 1 or any(
-            rate <= 0 for field in FIELDS for rate in getattr(args, field)):
-        parser.error("need shear rates > 0, 0 < --from < --strain, --jobs > 0")
+            not 0 < rate < np.inf
+            for field in FIELDS for rate in getattr(args, field)):
+        parser.error("need finite shear rates > 0, 0 < --from < --strain, "
+                     "--jobs > 0")
+    for field in FIELDS:
+        rates = getattr(args, field)
+        if len(set(rates)) < len(rates):
+            parser.error(f"--{field}: a shear rate given twice")
+        for rate in rates:
+            if (args.strain - args.begin) / rate / step(rate) < 20:
+                parser.error(f"--{field} {rate:g}: the window from strain "
+                             f"{args.begin:g} to {args.strain:g} holds "
+                             "fewer than 20 steps")
     if not args.none:
         parser.error("--none needs a rate: the field-free viscosity is the "
                      "reference of Delta's fit")
@@ -132,27 +149,39 @@ def main():
         while pending and len(running) < args.jobs:
             name = pending.pop(0)
             running.append((name, *start(cases[name])))
-        name, process, begun = running.pop(0)
-        if process.wait() != 0:
-            sys.exit(f"flowCurve: {name} failed, see "
-                     f"{cases[name]}/log.fiberFoam")
-        cost[name] = time.time() - begun
-        print(f"flowCurve: {name} done in {cost[name]:.0f} s", flush=True)
+        time.sleep(1)
+        for name, process, begun in list(running):
+            if process.poll() is None:
+                continue
+            if process.returncode != 0:
+                sys.exit(f"flowCurve: {name} failed, see "
+                         f"{cases[name]}/log.fiberFoam")
+            running.remove((name, process, begun))
+            cost[name] = time.time() - begun
+            print(f"flowCurve: {name} done in {cost[name]:.0f} s",
+                  flush=True)
 
     print(f"{'field':>10} {'gammaDot':>8} {'Mn':>9} {'bulk':>16} "
           f"{'still wall':>16} {'moving wall':>16} {'N1':>7} {'N2':>7} "
           f"{'ppxx':>5} {'ppyy':>5} {'ppzz':>5} {'chains':>6} {'length':>6} "
           f"{'cost s':>6}")
-    curves = {}
+    curves, short = {}, []
     for name, field, rate in runs:
         r, pp, chains, length = measure(cases[name], args.begin / rate)
-        mn = 0.096 * rate / (MU0 * M**2) if FIELDS[field] else np.inf
+        _, eta = read_stress(cases[name])
+        mn = mason_number(eta, rate, log_magnetisation(cases[name])[0])
+        spans = (r["t"][1] - r["t"][0]) / r["tau"]
+        if spans < 30:
+            short.append(f"{name} ({spans:.0f})")
         curves.setdefault(field, []).append((rate, mn, r["bulk"], chains))
         cell = lambda key: f"{r[key][0]:8.4f} +-{r[key][1]:6.4f}"  # noqa
         print(f"{field:>10} {rate:8g} {mn:9.2e} {cell('bulk')} "
               f"{cell('wallBottom')} {cell('wallTop')} {r['N1'][0]:7.3f} "
               f"{r['N2'][0]:7.3f} {pp[0]:5.2f} {pp[1]:5.2f} {pp[2]:5.2f} "
               f"{chains:6.1f} {length:6.2f} {cost[name]:6.0f}")
+    if short:
+        print("windows of fewer than 30 correlation times (rough error "
+              "bars): " + ", ".join(short))
     none = np.mean([row[2][0] for row in curves["none"]])
     for field, rows in curves.items():
         if FIELDS[field] is None:
@@ -178,7 +207,6 @@ def main():
                     label=f"field along the {field}")
         bx.plot(mn, [row[3] for row in rows], marker="o")
     ax.set_xscale("log")
-    ax.set_yscale("log")
     ax.set_ylabel("eta_eff/eta (bulk, 2 sigma)")
     ax.set_title("magnetorheology: phi = 0.5 %, l/D = 10, 80 fibers")
     ax.legend()

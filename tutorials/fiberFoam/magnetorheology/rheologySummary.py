@@ -24,7 +24,6 @@ so they are not exactly opposite, and the walls miss their net force).
 """
 
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -35,20 +34,12 @@ sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.chains import chain_statistics, read_frames  # noqa: E402
 from fiberfoam.foamFields import read_dictionary_scalars  # noqa: E402
 from fiberfoam.jeffery import cox_aspect_ratio, resistance  # noqa: E402
-from fiberfoam.rheology import read_stress, steady_viscosity  # noqa: E402
+from fiberfoam.rheology import (  # noqa: E402
+    MU0, log_magnetisation, mason_number, read_stress, steady_viscosity)
 
 START = 3.0
-MU0 = 4e-7 * np.pi
 HERE = os.path.dirname(os.path.abspath(__file__))
 RUNS = ("fieldOn", "fieldOff")
-
-
-def magnetisation(case):
-    """M from the solver's log (0 without a field)."""
-    with open(os.path.join(case, "log.fiberFoam")) as f:
-        found = re.search(r"magnetisation M = (\S+) A/m at H0 = (\S+) A/m",
-                          f.read())
-    return (float(found.group(1)), float(found.group(2))) if found else (0, 0)
 
 
 def scene(case, eta, gamma_dot):
@@ -56,7 +47,7 @@ def scene(case, eta, gamma_dot):
     fibers = read_dictionary_scalars(
         os.path.join(case, "constant", "fiberCloudProperties"))
     l, D = fibers["length"], fibers["diameter"]
-    M, H0 = magnetisation(case)
+    M, H0 = log_magnetisation(case)
     if M == 0:
         return np.inf, 0.0
     re_ = cox_aspect_ratio(l / D)
@@ -64,7 +55,7 @@ def scene(case, eta, gamma_dot):
     K = MU0 * M * np.pi * D**2 / 4 * l * H0 / (
         8 * np.pi * eta * (l / 2)**3 * YC)
     Kc = 2 * gamma_dot * re_ / (re_**2 + 1)
-    return eta * gamma_dot / (MU0 * M**2), K / Kc
+    return mason_number(eta, gamma_dot, M), K / Kc
 
 
 def chains(case):

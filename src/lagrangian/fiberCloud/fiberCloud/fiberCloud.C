@@ -39,6 +39,8 @@ namespace
 const Foam::scalar maxValidatedReynolds = 0.1;
 const Foam::scalar maxValidatedStokes = 1e-3;
 const Foam::scalar maxValidatedLengthOverCell = 1;
+// With the stresslet to the fluid: a Jeffery period within 1 % up to 0.8
+const Foam::scalar maxValidatedLengthOverCellStresslet = 0.8;
 const Foam::scalar maxValidatedVolumeFraction = 0.01;
 const Foam::scalar maxValidatedNumberDensity = 1;
 
@@ -381,8 +383,16 @@ void Foam::fiberCloud::printScene() const
     warnAbove("Stokes number", St, maxValidatedStokes);
     if (coupling_->type() != "oneWay")
     {
-        warnAbove("l/dx (two-way coupled)", length_/cell,
-            maxValidatedLengthOverCell);
+        if (coupling_->takesStresslet())
+        {
+            warnAbove("l/dx (two-way coupled with the stresslet)",
+                length_/cell, maxValidatedLengthOverCellStresslet);
+        }
+        else
+        {
+            warnAbove("l/dx (two-way coupled)", length_/cell,
+                maxValidatedLengthOverCell);
+        }
         if (particleInertia_)
         {
             warnAbove("fiber/kernel rotational inertia (two-way coupled)",

@@ -149,9 +149,10 @@ Foam::magneticModels::magneticChargeModel::poleForces
         toEigen(direction_)
     );
 
-    // Each source's force on both poles, and its virial with half the
-    // separation of the centres: a pair of fibers, or a fiber and an
-    // image fiber of the wall, shares it
+    // Each source's force on both poles, and its virial: a pair of fibers
+    // shares it over half the separation of their centres; an image's
+    // force acts between the fiber and the wall beyond which the image
+    // lies, over the fiber's distance from that wall (as a wall contact's)
     fiberCore::vector3 F(fiberCore::vector3::Zero());
     fiberCore::vector3 T(fiberCore::vector3::Zero());
     fiberCore::tensor3 W(fiberCore::tensor3::Zero());
@@ -180,11 +181,19 @@ Foam::magneticModels::magneticChargeModel::poleForces
                 T += (a.position - ci).cross(Fab);
             }
             F += Fb;
-            W += fiberCore::pairVirial(0.5*(ci - c - b.owner), Fb);
             const scalar z = charge.position(2);
             if (z < zMin || z > zMax)
             {
                 wallForces[z > zMax] += toFoam(Fb);
+                const scalar wall = z > zMax ? zMax : zMin;
+                W += fiberCore::pairVirial
+                (
+                    fiberCore::vector3(0, 0, ci(2) - wall), Fb
+                );
+            }
+            else
+            {
+                W += fiberCore::pairVirial(0.5*(ci - c - b.owner), Fb);
             }
         }
     };
