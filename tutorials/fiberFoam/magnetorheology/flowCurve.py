@@ -7,19 +7,22 @@ the images' field), and without a field.
 Each run is the tutorial's case (80 fibers, phi = 0.5 %, H0 = 1000 A/m)
 at the shear rate gammaDot (Uwall = gammaDot Lz) over the same strain
 (deltaT 5 ms, or 5 ms/gammaDot above 1 1/s), measured over its second part,
-two runs at a time on the two cores, in flowCurve/<name>. The Mason number
-is Mn = eta gammaDot/(mu0 M^2) (M = 4.7e4 A/m at this H0). Prints per run
+two runs at a time on the two cores (--parallel: each on two processes,
+one after the other), in flowCurve/<name>. The Mason number is
+Mn = eta gammaDot/(mu0 M^2), M from the log (4.7e4 A/m at this H0); the
+windows shorter than 30 correlation times are named. Prints per run
 eta_eff/eta (bulk and walls, error bars), N1, N2 over eta gammaDot, <pp>'s
 diagonal and the chains (number, mean length in fibers); per field
 direction the exponent Delta of the fibers' excess stress
 (eta_eff - eta_none) gammaDot ~ gammaDot^(1 - Delta), fitted where the
 field dominates (excess above 10 times the field-free one); writes
 flowCurve.png. A script whose output the README quotes, not a test (about
-25 minutes on two cores with the default rates; the cost of each run is
-printed).
+25 minutes on two cores with the default rates, most of it the lowest
+rate; the cost of each run is printed).
 
 Usage: ./flowCurve.py [--gradient 0.3 1 ...] [--flow ...] [--vorticity ...]
                       [--none ...] [--strain 6] [--from 2] [--jobs 2]
+                      [--parallel]
 """
 
 import argparse
@@ -72,10 +75,16 @@ def prepare(name, field, rate, strain):
     return case
 
 
-def start(case):
+def start(case, parallel):
+    """Start the run (with parallel: decomposed, on two processes)."""
     log = open(os.path.join(case, "log.fiberFoam"), "w")
     subprocess.run(["blockMesh"], cwd=case, capture_output=True, check=True)
-    return subprocess.Popen(["fiberFoam"], cwd=case, stdout=log,
+    command = ["fiberFoam"]
+    if parallel:
+        subprocess.run(["decomposePar"], cwd=case, capture_output=True,
+                       check=True)
+        command = ["mpirun", "-np", "2", "fiberFoam", "-parallel"]
+    return subprocess.Popen(command, cwd=case, stdout=log,
                             stderr=subprocess.STDOUT), time.time()
 
 
@@ -118,7 +127,12 @@ def main():
                         help="strain where the measure starts (default 2)")
     parser.add_argument("--jobs", type=int, default=2,
                         help="runs at a time (default 2)")
+    parser.add_argument("--parallel", action="store_true",
+                        help="each run on two processes (mpirun), one at a "
+                        "time")
     args = parser.parse_args()
+    if args.parallel:
+        args.jobs = 1
     if not 0 < args.begin < args.strain or args.jobs < 1 or any(
             not 0 < rate < np.inf
             for field in FIELDS for rate in getattr(args, field)):
@@ -148,7 +162,7 @@ def main():
     while pending or running:
         while pending and len(running) < args.jobs:
             name = pending.pop(0)
-            running.append((name, *start(cases[name])))
+            running.append((name, *start(cases[name], args.parallel)))
         time.sleep(1)
         for name, process, begun in list(running):
             if process.poll() is None:
