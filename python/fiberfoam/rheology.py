@@ -38,6 +38,24 @@ def mason_number(eta, gamma_dot, M):
     return eta * gamma_dot / (MU0 * M**2) if M > 0 else np.inf
 
 
+def read_rows(path, columns):
+    """The numeric rows of a stress.dat; a last line that a killed run left
+    half-written is dropped, any other malformed line is an error naming
+    the file."""
+    with open(path) as f:
+        lines = [line for line in f if line.strip() and line[0] != "#"]
+    widths = [len(line.split()) for line in lines]
+    if lines and columns and widths[-1] != columns:
+        lines, widths = lines[:-1], widths[:-1]
+    if columns and any(w != columns for w in widths):
+        bad = next(i for i, w in enumerate(widths) if w != columns)
+        raise ValueError(f"{path}: row {bad + 1} has {widths[bad]} columns, "
+                         f"the header {columns}")
+    if not lines:
+        return np.empty((0, columns or 0))
+    return np.array([[float(x) for x in line.split()] for line in lines])
+
+
 def read_stress(path):
     """Columns of a stress.dat (or of every stress.dat of a case, in time
     order, restarts appended): a dict of arrays keyed by the header, and
@@ -65,7 +83,7 @@ def read_stress(path):
                     eta = float(found.group(1))
                 if line.startswith("# t "):
                     names = line[1:].split()
-        data = np.loadtxt(f, comments="#", ndmin=2)
+        data = read_rows(f, len(names) if names else None)
         # A run restarted from t0 replaces what an earlier run wrote after
         # t0 (an abandoned continuation, or the steps a kill lost)
         if index + 1 < len(starts) and data.size:
@@ -126,8 +144,8 @@ def steady_viscosity(path, start=None):
     c, eta = read_stress(path)
     t = c["t"]
     if not np.all(c["gammaDot"] > 0):
-        raise ValueError(f"{path}: the shear rate is zero in some rows: a "
-                         "viscosity needs a sheared box (Uwall > 0)")
+        raise ValueError(f"{path}: the shear rate is not positive in some "
+                         "rows: a viscosity needs a sheared box")
     if start is None:
         start = t[0] + 0.5 * (t[-1] - t[0])
     keep = t >= start

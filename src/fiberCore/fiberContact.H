@@ -168,11 +168,12 @@ struct contactPoint
 //  stiffest mode is at most
 //      lambda = 2 k max_c sum_c' |n_c.Q(r_c, r_c') n_c'|
 //  (Gershgorin over the contacts; 2 for the partner's own share, which a
-//  wall does not take: conservative there). dt = 1.5/lambda damps every
-//  drag-held mode at least by half a step (forward Euler is stable to
-//  2/lambda); with inertia, the larger of that and 1.5/sqrt(lambda_m),
-//  lambda_m the same bound with the inverse mass and inertia for Q, which
-//  is stable (omega dt below 2) but undamped without drag. A fiber that
+//  wall does not take: conservative there). Within dt = 1.5/lambda no
+//  drag-held mode flips by more than half its amplitude a step (forward
+//  Euler is stable to 2/lambda); with inertia, the larger of that and
+//  1.5/sqrt(lambda_m), lambda_m the same bound with the inverse mass and
+//  inertia for Q, which is stable (omega dt below 2) but undamped without
+//  drag. A fiber that
 //  touches two others end to end gets half the step of one that touches
 //  one: a single contact's step let such chains ring from sub-step to
 //  sub-step.

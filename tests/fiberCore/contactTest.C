@@ -458,6 +458,61 @@ TEST(fiberContact, chainsSettleAtTheirContactsStepLimit)
     }
 }
 
+TEST(fiberContact, stepLimitBoundsTheStiffestModeOfRandomContacts)
+{
+    // One fiber (drag only) pressed by up to six fixed bodies at random
+    // points and normals: the springs' stiffest mode, the largest
+    // eigenvalue of M K with the 6x6 mobility M = diag(T^-1, R^-1) and
+    // K = k sum_c g_c g_c^T, g_c = (n_c, r_c x n_c), is at most half the
+    // bound (a fixed partner takes no share), so dt lambda_max <= 0.75
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const spheroidDrag drag(shape, eta);
+    const double k = 1e-8/(2*roughness);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    double tightest = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const vector3 axis
+        (
+            vector3(uniform(random), uniform(random), uniform(random))
+           .normalized()
+        );
+        std::vector<contactPoint> contacts;
+        Eigen::Matrix<double, 6, 6> K(Eigen::Matrix<double, 6, 6>::Zero());
+        const int n = 1 + trial % 6;
+        for (int c = 0; c < n; ++c)
+        {
+            const vector3 normal
+            (
+                vector3(uniform(random), uniform(random), uniform(random))
+               .normalized()
+            );
+            const vector3 lever
+            (
+                0.5e-4*uniform(random)*axis + 0.5e-5*normal
+            );
+            contacts.push_back({lever, normal});
+            Eigen::Matrix<double, 6, 1> g;
+            g << normal, lever.cross(normal);
+            K += k*g*g.transpose();
+        }
+        Eigen::Matrix<double, 6, 6> M(Eigen::Matrix<double, 6, 6>::Zero());
+        M.topLeftCorner<3, 3>() = drag.translation(axis).inverse();
+        M.bottomRightCorner<3, 3>() = drag.rotation(axis).inverse();
+        const double largest =
+            (M*K).eigenvalues().real().maxCoeff();
+        const double dt =
+            contactStepLimit(shape, axis, eta, k, contacts, false);
+        EXPECT_LE(dt*largest, 0.75*(1 + 1e-9)) << n << " contacts";
+        tightest = std::max(tightest, dt*largest);
+    }
+    std::cout << "largest dt lambda_max over 200 random contact sets: "
+              << tightest << " (bound 0.75)" << std::endl;
+    // Not absurdly loose: some set comes within a factor 3 of it
+    EXPECT_GT(tightest, 0.25);
+}
+
 TEST(fiberContact, pairStressIsTheVirialOverTheCentres)
 {
     // Two crossed fibers pressed together, one sliding: their two shares

@@ -17,7 +17,7 @@ direction the exponent Delta of the fibers' excess stress
 (eta_eff - eta_none) gammaDot ~ gammaDot^(1 - Delta), fitted where the
 field dominates (excess above 10 times the field-free one); writes
 flowCurve.png. A script whose output the README quotes, not a test (about
-25 minutes on two cores with the default rates, most of it the lowest
+15 minutes on two cores with the default rates, most of it the lowest
 rate; the cost of each run is printed).
 
 Usage: ./flowCurve.py [--gradient 0.3 1 ...] [--flow ...] [--vorticity ...]
@@ -151,7 +151,7 @@ def main():
         parser.error("--none needs a rate: the field-free viscosity is the "
                      "reference of Delta's fit")
 
-    runs = [(f"{field}_{rate:g}", field, rate) for field in FIELDS
+    runs = [(f"{field}_{rate:.10g}", field, rate) for field in FIELDS
             for rate in getattr(args, field)]
     cases = {name: prepare(name, field, rate, args.strain)
              for name, field, rate in runs}

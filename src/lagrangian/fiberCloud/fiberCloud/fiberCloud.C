@@ -799,36 +799,43 @@ void Foam::fiberCloud::evolve()
     torqueOnFibers_ = Zero;
 
     // Sub-steps where the contact stiffness or the field torque needs a
-    // shorter step
+    // shorter step; the limit is read again at each sub-step, and the rest
+    // of the step is split again where it has fallen below the sub-step
     magnetic_->update();
     contact_->update();
-    const scalar contactStep = contact_->maxDeltaT();
-    const scalar fieldStep = magnetic_->maxDeltaT();
-    const label nSub =
-        label(std::ceil(dt/min(contactStep, fieldStep) - SMALL));
-    if (nSub > maxSubCycles_)
-    {
-        FatalErrorInFunction
-            << "the cloud needs a step below " << min(contactStep, fieldStep)
-            << " s, i.e. " << nSub << " sub-steps of the fluid step " << dt
-            << " s, more than maxSubCycles " << maxSubCycles_ << ": "
-            << (contactStep < fieldStep
-              ? "the contacts' stiffness F_c/(2 roughness) needs it; lower"
-                " deltaT, raise the roughness or maxSubCycles"
-              : "the field torque's relaxation 2/K needs it; lower deltaT,"
-                " H0 or M, or raise maxSubCycles")
-            << exit(FatalError);
-    }
-    const label subSteps = max(nSub, 1);
-    const scalar dtSub = dt/subSteps;
-
+    label subSteps = 0, left = 1;
+    scalar dtSub = dt, smallest = dt, done = 0;
+    bool contactsLimit = false;
     scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
-    for (label sub = 0; sub < subSteps; ++sub)
+    while (left > 0)
     {
-        if (sub)
+        if (subSteps)
         {
             magnetic_->update();
             contact_->update();
+        }
+        const scalar contactStep = contact_->maxDeltaT();
+        const scalar fieldStep = magnetic_->maxDeltaT();
+        const scalar limit = min(contactStep, fieldStep);
+        if (!subSteps || limit < dtSub*(1 - 1e-9))
+        {
+            left = max(label(std::ceil((dt - done)/limit - SMALL)), 1);
+            if (subSteps + left > maxSubCycles_)
+            {
+                FatalErrorInFunction
+                    << "the cloud needs a step below " << limit << " s, i.e. "
+                    << subSteps + left << " sub-steps of the fluid step " << dt
+                    << " s, more than maxSubCycles " << maxSubCycles_ << ": "
+                    << (contactStep < fieldStep
+                      ? "the contacts' stiffness F_c/(2 roughness) needs it;"
+                        " lower deltaT, raise the roughness or maxSubCycles"
+                      : "the field torque's relaxation 2/K needs it; lower"
+                        " deltaT, H0 or M, or raise maxSubCycles")
+                    << exit(FatalError);
+            }
+            dtSub = (dt - done)/left;
+            smallest = min(smallest, dtSub);
+            contactsLimit = contactStep < fieldStep;
         }
         sampling_->update(U_);
         for (fiberParticle& p : *this)
@@ -837,7 +844,7 @@ void Foam::fiberCloud::evolve()
             // the quantity; the fiber and the time are added here
             try
             {
-                evolveFiber(p, dtSub, 1.0/subSteps, slip, perpendicularSlip);
+                evolveFiber(p, dtSub, dtSub/dt, slip, perpendicularSlip);
             }
             catch (const std::exception& e)
             {
@@ -849,6 +856,9 @@ void Foam::fiberCloud::evolve()
         }
         fiberParticle::trackingData td(*this);
         Cloud<fiberParticle>::move(*this, td, dtSub);
+        done += dtSub;
+        ++subSteps;
+        --left;
     }
     for (const fiberParticle& p : *this)
     {
@@ -868,9 +878,8 @@ void Foam::fiberCloud::evolve()
     state_.set("meanPerpendicularSlip", meanPerpendicularSlip_);
     if (subSteps > 1)
     {
-        Info<< "fiberCloud: " << subSteps << " sub-steps of " << dtSub
-            << " s for the "
-            << (contactStep < fieldStep ? "contacts" : "field torque")
+        Info<< "fiberCloud: " << subSteps << " sub-steps, down to " << smallest
+            << " s, for the " << (contactsLimit ? "contacts" : "field torque")
             << endl;
     }
     contact_->report();
