@@ -89,8 +89,10 @@ def start(case, parallel):
 
 
 def measure(case, begin):
+    """The steady viscosities, <pp>'s diagonal, the chains (number, mean
+    length) from begin on, and the fluid viscosity eta."""
     r = steady_viscosity(case, start=begin)
-    c, _ = read_stress(case)
+    c, eta = read_stress(case)
     steady = c["t"] >= begin
     pp = [c[f"pp_{k}"][steady].mean() for k in ("xx", "yy", "zz")]
     t, centres, axes = read_frames(os.path.join(
@@ -98,7 +100,7 @@ def measure(case, begin):
     stats = [chain_statistics(ci, ai, LENGTH, D, np.array([L, L]))
              for ti, ci, ai in zip(t, centres, axes) if ti >= begin]
     return r, pp, np.mean([s["chains"] for s in stats]), \
-        np.mean([s["mean"] for s in stats])
+        np.mean([s["mean"] for s in stats]), eta
 
 
 def fit_delta(rows, none):
@@ -181,8 +183,7 @@ def main():
           f"{'cost s':>6}")
     curves, short = {}, []
     for name, field, rate in runs:
-        r, pp, chains, length = measure(cases[name], args.begin / rate)
-        _, eta = read_stress(cases[name])
+        r, pp, chains, length, eta = measure(cases[name], args.begin / rate)
         mn = mason_number(eta, rate, log_magnetisation(cases[name])[0])
         spans = (r["t"][1] - r["t"][0]) / r["tau"]
         if spans < 30:

@@ -156,6 +156,10 @@ Foam::contactModels::roughContact::roughContact
 )
 :
     contactModel(dict, cloud),
+    shape_
+    (
+        cloud.fiberLength(), cloud.fiberDiameter(), cloud.fiberDensity()
+    ),
     parameters_(),
     lubrication_(true),
     referenceVelocity_(dict.getOrDefault<scalar>("referenceVelocity", 0)),
@@ -256,12 +260,8 @@ Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
         stepLimit_,
         fiberCore::loneContactStepLimit
         (
-            fiberCore::fiberShape
-            (
-                cloud_.fiberLength(), cloud_.fiberDiameter(),
-                cloud_.fiberDensity()
-            ),
-            cloud_.fluidViscosity(), stiffness(), cloud_.particleInertia()
+            shape_, cloud_.fluidViscosity(), stiffness(),
+            cloud_.particleInertia()
         )
     );
 }
@@ -405,10 +405,8 @@ void Foam::contactModels::roughContact::update()
             stepLimit_,
             fiberCore::contactStepLimit
             (
-                fiberCore::fiberShape(i.length, i.diameter,
-                    cloud_.fiberDensity()),
-                i.axis, cloud_.fluidViscosity(), stiffness(), contacts,
-                cloud_.particleInertia()
+                shape_, i.axis, cloud_.fluidViscosity(), stiffness(),
+                contacts, cloud_.particleInertia()
             )
         );
     }

@@ -84,6 +84,9 @@ class roughContact
 
         static const Enum<fiberCore::contactLaws::friction> frictionNames;
 
+        //- The cloud's fiber shape (every fiber has it)
+        const fiberCore::fiberShape shape_;
+
         //- Laws and settings; forceScale is set each update()
         fiberCore::contactParameters parameters_;
 
