@@ -15,6 +15,9 @@ Description
 
         F_a = (mu0/4 pi) q_a q_b r/|r|^3,   r = r_a - r_b,
 
+    for |r| >= D; each charge is spread over a ball of the fiber's radius,
+    so that poles that meet (as they do without contacts) pull with a
+    finite force, zero where they coincide;
     a fiber's force is the sum over its charge pairs and its torque follows
     from the lever arms +-(l/2) z. The uniform field also turns each fiber
     towards e_H: T = mu0 q l z x H0 e_H.
@@ -86,20 +89,36 @@ struct magneticCharges
         const Eigen::Vector3d& eH
     );
 
-    //- Force on charge a from charge b
+    //- Force on charge a from charge b, each spread uniformly over a ball
+    //  of the given radius (the fiber's: poles of fibers that touch end to
+    //  end are a diameter apart): Coulomb's law for balls apart, |r| >= 2R;
+    //  for overlapping balls the force of their interaction energy, finite,
+    //  continuous with its slope at 2R and zero at r = 0
     static Eigen::Vector3d coulomb
     (
         const magneticPole& a,
-        const magneticPole& b
+        const magneticPole& b,
+        double radius
+    );
+
+    //- Bound on the Jacobian of coulomb(a, b, radius) in r:
+    //  (mu0/4 pi)|q_a q_b| times 2/|r|^3 for balls apart, 1/R^3 where they
+    //  overlap (its largest value, at r = 0)
+    static double pairStiffness
+    (
+        const magneticPole& a,
+        const magneticPole& b,
+        double radius
     );
 
     //- Add to F and T (about c) of a fiber with poles p, centre c, the
-    //  action of the source charges
+    //  action of the source charges (balls of the given radius)
     static void addForceAndTorque
     (
         const std::array<magneticPole, 2>& p,
         const Eigen::Vector3d& c,
         const std::vector<magneticPole>& sources,
+        double radius,
         Eigen::Vector3d& F,
         Eigen::Vector3d& T
     );

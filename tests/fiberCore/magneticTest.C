@@ -60,7 +60,7 @@ void periodicForce
     magneticCharges::addForceAndTorque
     (
         magneticCharges::poles(rods[i].c, rods[i].z, l, D, M, ez),
-        rods[i].c, sources, F, T
+        rods[i].c, sources, 0.5*D, F, T
     );
 }
 
@@ -88,24 +88,71 @@ TEST(magneticCharges, coulombsLaw)
 {
     const magneticPole a{Vector3d(0, 0, 0), 2e-9};
     const magneticPole b{Vector3d(3e-6, 4e-6, 0), -1e-9};
-    const Vector3d F = magneticCharges::coulomb(a, b);
+    const Vector3d F = magneticCharges::coulomb(a, b, 2e-6);
     EXPECT_NEAR(F.norm()/(k*2e-18/25e-12), 1, 1e-14);
     EXPECT_GT(F.dot(b.position - a.position), 0);    // unlike: attract
-    EXPECT_LT((F + magneticCharges::coulomb(b, a)).norm(), 1e-14*F.norm());
+    const Vector3d reaction = magneticCharges::coulomb(b, a, 2e-6);
+    EXPECT_LT((F + reaction).norm(), 1e-14*F.norm());
+}
+
+TEST(magneticCharges, meetingPolesPullAsOverlappingBalls)
+{
+    // Two unlike poles on the x axis, each a ball of radius R: the force is
+    // Coulomb's from 2R on, minus the gradient of the balls' interaction
+    // energy within it, continuous with its slope at 2R, finite and zero
+    // where they coincide; the stiffness bound holds everywhere
+    const double R = 5e-6, qa = 2e-9, qb = -3e-9;
+    const double c = k*qa*qb;
+    auto force = [&](const double d)
+    {
+        return magneticCharges::coulomb
+        (
+            {Vector3d(d, 0, 0), qa}, {Vector3d::Zero(), qb}, R
+        )(0);
+    };
+    auto energy = [&](const double d)
+    {
+        const double x = d/R;
+        return d >= 2*R ? c/d
+          : c/R*(1.2 - x*x/2 + 3*x*x*x/16 - std::pow(x, 5)/160);
+    };
+    for (const double x : {0.1, 0.5, 1.0, 1.5, 1.9, 2.5, 4.0})
+    {
+        const double d = x*R, h = 1e-6*R;
+        const double dUdr = (energy(d + h) - energy(d - h))/(2*h);
+        EXPECT_NEAR(force(d)/(-dUdr), 1, 1e-8) << "x " << x;
+        const double slope = std::abs(force(d + h) - force(d - h))/(2*h);
+        const double bound = magneticCharges::pairStiffness
+        (
+            {Vector3d(d, 0, 0), qa}, {Vector3d::Zero(), qb}, R
+        );
+        EXPECT_LE(slope, bound*(1 + 1e-6)) << "x " << x;
+        EXPECT_LE(std::abs(force(d))/d, bound) << "x " << x;  // transverse
+    }
+    EXPECT_NEAR(force(2*R)/(c/(4*R*R)), 1, 1e-14);
+    EXPECT_NEAR(force(2*R*(1 - 1e-9))/force(2*R*(1 + 1e-9)), 1, 1e-8);
+    EXPECT_NEAR(force(3*R)/(c/(9*R*R)), 1, 1e-14);
+    EXPECT_EQ(force(0), 0);
+    double largest = 0;
+    for (int n = 1; n < 400; ++n)
+    {
+        largest = std::max(largest, std::abs(force(n*0.01*R)));
+    }
+    EXPECT_NEAR(largest/std::abs(c/(R*R)), 15.0/32, 1e-3);
 }
 
 TEST(magneticCharges, coaxialRodsAttractAsTheFourTermSum)
 {
     const double l = 1e-4, D = 1e-5, M = 1e5;
     const double q = M*M_PI*D*D/4;
-    for (const double s : {1.05e-4, 1.5e-4, 3e-4, 1e-2})
+    for (const double s : {1.1e-4, 1.5e-4, 3e-4, 1e-2})
     {
         Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
         const auto pj = magneticCharges::poles(s*ez, ez, l, D, M, ez);
         magneticCharges::addForceAndTorque
         (
             magneticCharges::poles(Vector3d::Zero(), ez, l, D, M, ez),
-            Vector3d::Zero(), {pj[0], pj[1]}, F, T
+            Vector3d::Zero(), {pj[0], pj[1]}, 0.5*D, F, T
         );
         const double expected = k*q*q
            *(-2/(s*s) + 1/((s - l)*(s - l)) + 1/((s + l)*(s + l)));
@@ -173,10 +220,13 @@ TEST(magneticCharges, ferromagneticWallAttractsAFiberStandingNearIt)
                 magneticCharges::poles(rods[i].c, rods[i].z, l, D, M, ez);
             Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
             Vector3d Fi = Vector3d::Zero(), Ti = Vector3d::Zero();
-            magneticCharges::addForceAndTorque(pi, rods[i].c, real, F, T);
             magneticCharges::addForceAndTorque
             (
-                pi, rods[i].c, mirrored, Fi, Ti
+                pi, rods[i].c, real, 0.5*D, F, T
+            );
+            magneticCharges::addForceAndTorque
+            (
+                pi, rods[i].c, mirrored, 0.5*D, Fi, Ti
             );
             if (i == 0)
             {
@@ -439,7 +489,7 @@ TEST(magneticCharges, cutoffSumConvergesToTheDirectSum)
         magneticCharges::addForceAndTorque
         (
             magneticCharges::poles(rods[0].c, ez, 1e-4, 1e-5, 1e5, ez),
-            rods[0].c, sources, F, T
+            rods[0].c, sources, 0.5e-5, F, T
         );
         return F;
     };

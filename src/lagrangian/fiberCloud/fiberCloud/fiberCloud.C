@@ -18,6 +18,8 @@ License
 #include "spheroidStresslet.H"
 #include "dictionaryKeys.H"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -368,6 +370,11 @@ void Foam::fiberCloud::printScene() const
     (
         "field torque: largest monotone dt 2/K ", magnetic_->maxDeltaT()
     );
+    printStepLimit
+    (
+        "magnetic poles: largest stable dt where two meet ",
+        magnetic_->meetingPolesStepLimit()
+    );
     Info<< endl;
 
     auto warnAbove = [](const char* group, scalar value, scalar limit)
@@ -569,21 +576,11 @@ void Foam::fiberCloud::evolveFiber
     // Without wall contacts, a geometric constraint on both ends: the wall
     // stops the fiber
     vector U(toFoam(v));
-    const scalar clearance = box_.wallClearance
-    (
-        centre + dt*U, axis, p.length(), p.diameter()
-    );
-    if (!contact_->walls() && clearance < 0)
+    if (!contact_->walls())
     {
-        const vector end(centre + dt*U);
-        const scalar mid = 0.5*(box_.zMin() + box_.zMax());
-        U.z() += (end.z() < mid ? -clearance : clearance)/dt;
-        if (box_.wallClearance(centre + dt*U, axis, p.length(), p.diameter())
-          < 0)
-        {
-            // It fits nowhere at this angle: keep it centred
-            U.z() = (mid - centre.z())/dt;
-        }
+        const scalar z = centre.z() + dt*U.z();
+        U.z() += (box_.heightClearOfWalls(z, axis, p.length(), p.diameter())
+          - z)/dt;
     }
 
     p.U() = U;
@@ -805,7 +802,7 @@ void Foam::fiberCloud::evolve()
     contact_->update();
     label subSteps = 0, left = 1;
     scalar dtSub = dt, smallest = dt, done = 0;
-    bool contactsLimit = false;
+    const char* limitedBy = "";
     scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
     while (left > 0)
     {
@@ -814,9 +811,41 @@ void Foam::fiberCloud::evolve()
             magnetic_->update();
             contact_->update();
         }
-        const scalar contactStep = contact_->maxDeltaT();
-        const scalar fieldStep = magnetic_->maxDeltaT();
-        const scalar limit = min(contactStep, fieldStep);
+        // Each limit, what sets it, and the settings that would relax it
+        struct stepLimit
+        {
+            scalar dt;
+            const char* name;
+            const char* advice;
+        };
+        const std::array<stepLimit, 3> limits
+        {{
+            {
+                contact_->maxDeltaT(), "contacts",
+                "the contacts' stiffness F_c/(2 roughness) needs it; lower"
+                " deltaT, raise the roughness or maxSubCycles"
+            },
+            {
+                magnetic_->maxDeltaT(), "field torque",
+                "the field torque's relaxation 2/K needs it; lower deltaT,"
+                " H0 or M, or raise maxSubCycles"
+            },
+            {
+                magnetic_->poleStepLimit(), "magnetic poles",
+                "the pull of poles closing on each other needs it; lower"
+                " deltaT or raise maxSubCycles, or switch contacts on"
+                " (roughContact keeps poles a diameter apart)"
+            }
+        }};
+        const stepLimit& tightest = *std::min_element
+        (
+            limits.begin(), limits.end(),
+            [](const stepLimit& a, const stepLimit& b)
+            {
+                return a.dt < b.dt;
+            }
+        );
+        const scalar limit = tightest.dt;
         if (!subSteps || limit < dtSub*(1 - 1e-9))
         {
             left = max(label(std::ceil((dt - done)/limit - SMALL)), 1);
@@ -826,16 +855,11 @@ void Foam::fiberCloud::evolve()
                     << "the cloud needs a step below " << limit << " s, i.e. "
                     << subSteps + left << " sub-steps of the fluid step " << dt
                     << " s, more than maxSubCycles " << maxSubCycles_ << ": "
-                    << (contactStep < fieldStep
-                      ? "the contacts' stiffness F_c/(2 roughness) needs it;"
-                        " lower deltaT, raise the roughness or maxSubCycles"
-                      : "the field torque's relaxation 2/K needs it; lower"
-                        " deltaT, H0 or M, or raise maxSubCycles")
-                    << exit(FatalError);
+                    << tightest.advice << exit(FatalError);
             }
             dtSub = (dt - done)/left;
             smallest = min(smallest, dtSub);
-            contactsLimit = contactStep < fieldStep;
+            limitedBy = tightest.name;
         }
         sampling_->update(U_);
         for (fiberParticle& p : *this)
@@ -879,8 +903,7 @@ void Foam::fiberCloud::evolve()
     if (subSteps > 1)
     {
         Info<< "fiberCloud: " << subSteps << " sub-steps, down to " << smallest
-            << " s, for the " << (contactsLimit ? "contacts" : "field torque")
-            << endl;
+            << " s, for the " << limitedBy << endl;
     }
     contact_->report();
     if (contact_->walls())

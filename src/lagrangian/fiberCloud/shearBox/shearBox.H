@@ -106,6 +106,17 @@ public:
         //- The periodic image of p inside the box in x and y
         vector wrap(const vector& p) const;
 
+        //- The height nearest z at which a fiber's centre keeps both of
+        //  its ends D/2 from the walls (mid-gap where it does not fit at
+        //  its angle), for unit axis, length and diameter
+        scalar heightClearOfWalls
+        (
+            const scalar z,
+            const vector& axis,
+            const scalar length,
+            const scalar diameter
+        ) const;
+
         //- Smallest distance of a fiber's surface from the walls (< 0: it
         //  cuts a wall), for centre, unit axis, length and diameter
         scalar wallClearance

@@ -11,6 +11,7 @@ License
 #include "fiberCloud.H"
 #include "eigenConversion.H"
 #include "spheroidDrag.H"
+#include "fiberContact.H"
 #include "spheroidStresslet.H"
 #include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
@@ -157,6 +158,8 @@ Foam::magneticModels::magneticChargeModel::poleForces
     fiberCore::vector3 T(fiberCore::vector3::Zero());
     fiberCore::tensor3 W(fiberCore::tensor3::Zero());
     FixedList<vector, 2> wallForces(Zero);
+    scalar stiffness = 0;
+    const scalar radius = 0.5*p.diameter();
     const scalar zMin = cloud_.box().zMin(), zMax = cloud_.box().zMax();
     auto addSources = [&]
     (
@@ -175,10 +178,18 @@ Foam::magneticModels::magneticChargeModel::poleForces
             {
                 const fiberCore::vector3 Fab
                 (
-                    fiberCore::magneticCharges::coulomb(a, charge)
+                    fiberCore::magneticCharges::coulomb(a, charge, radius)
                 );
                 Fb += Fab;
                 T += (a.position - ci).cross(Fab);
+                stiffness = max
+                (
+                    stiffness,
+                    fiberCore::magneticCharges::pairStiffness
+                    (
+                        a, charge, radius
+                    )
+                );
             }
             F += Fb;
             const scalar z = charge.position(2);
@@ -259,7 +270,8 @@ Foam::magneticModels::magneticChargeModel::poleForces
 
     return poleAction
     {
-        toFoam(F), toFoam(T), W + fiberCore::coupleStress(T), wallForces
+        toFoam(F), toFoam(T), W + fiberCore::coupleStress(T), wallForces,
+        stiffness
     };
 }
 
@@ -281,7 +293,8 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
     wallImages_(dict.get<bool>("wallImages")),
     reflections_(dict.getOrDefault<label>("reflections", 1)),
     cutoff_(dict.getOrDefault<scalar>("cutoff", 0)),
-    checkCutoff_(dict.getOrDefault<bool>("checkCutoff", false))
+    checkCutoff_(dict.getOrDefault<bool>("checkCutoff", false)),
+    stiffestPair_(0)
 {
     if (mag(direction_) == 0 || H0_ < 0 || shells_ < 0 || reflections_ < 0
      || cutoff_ < 0)
@@ -373,10 +386,13 @@ void Foam::magneticModels::magneticChargeModel::update()
     }
 
     forces_.clear();
+    stiffestPair_ = 0;
     scalar error = 0, scale = 0;
     for (const fiberParticle& p : cloud_)
     {
-        forces_.insert(p.id(), poleForces(p, true));
+        const poleAction action(poleForces(p, true));
+        stiffestPair_ = max(stiffestPair_, action.stiffness);
+        forces_.insert(p.id(), action);
         if (checkCutoff_ && cutoff_ > 0)
         {
             const vector direct(poleForces(p, false).force);
@@ -384,6 +400,7 @@ void Foam::magneticModels::magneticChargeModel::update()
             scale = max(scale, mag(direct));
         }
     }
+    reduce(stiffestPair_, maxOp<scalar>());
     if (checkCutoff_ && cutoff_ > 0)
     {
         Info<< "magnetic: cut-off " << cutoff_ << " m, force error "
@@ -391,6 +408,50 @@ void Foam::magneticModels::magneticChargeModel::update()
               /max(returnReduce(scale, maxOp<scalar>()), VSMALL)
             << " of the largest direct force" << endl;
     }
+}
+
+
+Foam::scalar Foam::magneticModels::magneticChargeModel::stepLimitOfPairs
+(
+    const scalar stiffness
+) const
+{
+    if (stiffness <= 0)
+    {
+        return GREAT;
+    }
+    return fiberCore::loneContactStepLimit
+    (
+        fiberCore::fiberShape
+        (
+            cloud_.fiberLength(), cloud_.fiberDiameter(), cloud_.fiberDensity()
+        ),
+        cloud_.fluidViscosity(), stiffness, cloud_.particleInertia()
+    );
+}
+
+
+Foam::scalar Foam::magneticModels::magneticChargeModel::poleStepLimit() const
+{
+    return stepLimitOfPairs(stiffestPair_);
+}
+
+
+Foam::scalar
+Foam::magneticModels::magneticChargeModel::meetingPolesStepLimit() const
+{
+    // Two fibers' poles of charge M S in one place, each a ball of the
+    // fiber's radius R: (mu0/4 pi) (M S)^2/R^3
+    const scalar R = 0.5*cloud_.fiberDiameter();
+    const scalar q = M_*M_PI*sqr(R);
+    return stepLimitOfPairs
+    (
+        fiberCore::magneticCharges::pairStiffness
+        (
+            {fiberCore::vector3::Zero(), q}, {fiberCore::vector3::Zero(), q},
+            R
+        )
+    );
 }
 
 

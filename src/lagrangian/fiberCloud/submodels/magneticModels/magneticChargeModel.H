@@ -14,7 +14,10 @@ Description
     all fibers, each seeing the others (and its own copies) through the
     minimum image plus shells of periodic copies chosen relative to itself;
     ferromagnetic-wall images; the uniform field's torque as a switch;
-    direct summation, or a cut-off radius with a cell list.
+    direct summation, or a cut-off radius with a cell list. Each pole is a
+    ball of the fiber's radius (fiberCore::magneticCharges::coulomb); the
+    forces are explicit, and poleStepLimit() bounds the cloud's step by
+    the stiffest pole pair.
 
     \verbatim
         magnetic
@@ -77,14 +80,16 @@ class magneticChargeModel
     };
 
     //- The pole forces' action on a fiber: force, torque about its centre,
-    //  its share of the particle stress, and the forces of the bottom and
-    //  the top wall's images (those below and above the box)
+    //  its share of the particle stress, the forces of the bottom and the
+    //  top wall's images (those below and above the box), and its stiffest
+    //  pole pair (magneticCharges::pairStiffness)
     struct poleAction
     {
         vector force;
         vector torque;
         fiberCore::tensor3 stress;
         FixedList<vector, 2> wallForces;
+        scalar stiffness;
     };
 
 
@@ -112,6 +117,9 @@ class magneticChargeModel
         //- The pole forces and torques on the local fibers, by id
         HashTable<poleAction, label, Hash<label>> forces_;
 
+        //- The stiffest pole pair of the cloud at the last update
+        scalar stiffestPair_;
+
 
     // Private Member Functions
 
@@ -128,6 +136,10 @@ class magneticChargeModel
             const scalar diameter,
             const bool real
         ) const;
+
+        //- Stable explicit step of a pole pair of the given stiffness,
+        //  taken as a contact's at the fiber's most mobile point
+        scalar stepLimitOfPairs(const scalar stiffness) const;
 
         //- Action on a local fiber of all sources (within the cut-off, if
         //  asked)
@@ -157,6 +169,10 @@ public:
         }
 
         virtual scalar maxDeltaT() const;
+
+        virtual scalar poleStepLimit() const;
+
+        virtual scalar meetingPolesStepLimit() const;
 
         virtual void update();
 

@@ -96,6 +96,13 @@ public:
         //  midpoint scheme: 2/K (implicit beyond it, but ringing)
         virtual scalar maxDeltaT() const = 0;
 
+        //- Largest cloud step at which the pole forces, explicit, stay
+        //  stable: the stiffest pole pair at the last update
+        virtual scalar poleStepLimit() const = 0;
+
+        //- The same for poles that meet, the stiffest a pair can be
+        virtual scalar meetingPolesStepLimit() const = 0;
+
         //- Gather the step's sources
         virtual void update() = 0;
 

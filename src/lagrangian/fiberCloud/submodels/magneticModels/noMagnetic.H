@@ -59,6 +59,16 @@ public:
             return GREAT;
         }
 
+        virtual scalar poleStepLimit() const
+        {
+            return GREAT;
+        }
+
+        virtual scalar meetingPolesStepLimit() const
+        {
+            return GREAT;
+        }
+
         virtual void update()
         {}
 
