@@ -55,7 +55,7 @@ gtest_discover_tests(vorticityPotentialTests TEST_PREFIX "unit.")
 
 # Validation cases: each Allrun exits non-zero when a tolerance is missed
 foreach(case couetteStartup fluidCrossCheck jefferyOrbit pulledFiber
-        magneticFiberShear diluteRheology)
+        magneticFiberShear diluteRheology extremes)
     add_test(NAME validation.${case}
              COMMAND ${FIBERFOAM_DIR}/validation/${case}/Allrun)
     set_tests_properties(validation.${case} PROPERTIES

@@ -58,3 +58,20 @@ def resistance(re):
     YA = 16 / 3 * e**3 / (2 * e + (3 * e**2 - 1) * L)
     YC = 4 / 3 * e**3 * (2 - e**2) / D1
     return XA, YA, YC
+
+
+def critical_field_rate(gamma_dot, re):
+    """K_c = 2 gamma_dot re/(re^2 + 1): the field-torque rate K below which
+    a fiber in shear with the field along the gradient keeps rotating."""
+    return 2 * gamma_dot * re / (re**2 + 1)
+
+
+def magnetisation_for(ratio, gamma_dot, length, diameter, eta, H0):
+    """The magnetisation M that gives K/K_c = ratio, K = mu0 M S l H0/
+    (8 pi eta a^3 Y_C), a = l/2, S = pi D^2/4, for a fiber of that length
+    and diameter in shear gamma_dot."""
+    re = cox_aspect_ratio(length / diameter)
+    _, _, YC = resistance(re)
+    K = ratio * critical_field_rate(gamma_dot, re)
+    return K * 8 * np.pi * eta * (0.5 * length)**3 * YC / (
+        4e-7 * np.pi * np.pi * diameter**2 / 4 * length * H0)

@@ -11,6 +11,7 @@ License
 
 #include "formatNumber.H"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -81,10 +82,32 @@ fiberCore::boxKernel::boxKernel
 fiberCore::boxKernel::stencil
 fiberCore::boxKernel::weights(const Eigen::Vector3d& p) const
 {
+    return stencilAt(p, true);
+}
+
+
+fiberCore::boxKernel::stencil
+fiberCore::boxKernel::positiveWeights(const Eigen::Vector3d& p) const
+{
+    return stencilAt(p, false);
+}
+
+
+fiberCore::boxKernel::stencil
+fiberCore::boxKernel::stencilAt
+(
+    const Eigen::Vector3d& p,
+    const bool extrapolate
+) const
+{
     std::array<weights1D, 3> w;
     for (int d = 0; d < 3; ++d)
     {
-        const double s = (p(d) - origin_(d))/spacing_(d) - 0.5;
+        double s = (p(d) - origin_(d))/spacing_(d) - 0.5;
+        if (!extrapolate && !periodic_[d])
+        {
+            s = std::min(std::max(s, 0.0), n_[d] - 1.0);
+        }
         w[d] = linearWeights(s, n_[d], periodic_[d]);
     }
 

@@ -20,8 +20,10 @@ Description
     moment about any origin. Between the last cell centre and a wall the
     stencil's missing ghost cell is folded back by linear extrapolation from
     the two cells next to the wall, which keeps both moments (one weight is
-    then negative). Across periodic faces the cells are wrapped, and their
-    unwrapped centres are returned for moments.
+    then negative; positiveWeights() holds the point between the outer
+    centres instead, for rates that must stay positive). Across periodic
+    faces the cells are wrapped, and their unwrapped centres are returned
+    for moments.
 
 SourceFiles
     boxKernel.C
@@ -60,6 +62,17 @@ class boxKernel
         std::array<bool, 3> periodic_;
 
 
+    // Private member functions
+
+        //- The stencil of p: extrapolated beyond the outer cell centres
+        //  along walls, or with p held between them
+        std::array<kernelWeight, 8> stencilAt
+        (
+            const Eigen::Vector3d& p,
+            bool extrapolate
+        ) const;
+
+
 public:
 
     using stencil = std::array<kernelWeight, 8>;
@@ -84,6 +97,12 @@ public:
 
         //- Weights of the cells for a point p
         stencil weights(const Eigen::Vector3d& p) const;
+
+        //- The same cells, in the same order, with p held between the
+        //  outer cell centres along walls: weights in [0, 1] summing to
+        //  one, for a rate that must stay positive (a drag rate), whose
+        //  moment does not matter
+        stencil positiveWeights(const Eigen::Vector3d& p) const;
 };
 
 

@@ -55,13 +55,15 @@ double fiberCore::contactLaws::forceScale
     const double meanDiameter,
     const double relativeSpeed,
     const double perpendicularSpeed,
-    const double magnetisation
+    const double magnetisation,
+    const double load
 )
 {
     return 1.5*M_PI*eta*meanLength*relativeSpeed
       + 0.5*rho*meanDiameter*meanLength*perpendicularSpeed*perpendicularSpeed
       + mu0/(4*M_PI)*(M_PI*M_PI/16)*magnetisation*magnetisation
-       *meanDiameter*meanDiameter;
+       *meanDiameter*meanDiameter
+      + load;
 }
 
 

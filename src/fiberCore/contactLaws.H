@@ -13,7 +13,9 @@ Description
     wall) at surface gap d, for fiber i whose contact normal n points from i
     to the other body:
 
-    Normal (continuous; roughness delta, d0 = D_i/4, force scale F_c):
+    Normal (continuous; roughness delta, d0 = D_i/4, force scale F_c, the
+    paper's with the load of a resting fiber added, so that a fiber pressed
+    by its weight or the field torque stays within the roughness):
         F_n = -F_c exp(-(d + delta)/d0) n     d <= -delta
         F_n = -F_c (1/2 - d/(2 delta)) n      -delta < d <= delta
         F_n = 0                               d > delta
@@ -66,7 +68,9 @@ struct contactLaws
     );
 
     //- Force scale F_c from the fiber means: viscous, inertial, magnetic
-    //  (M the magnetisation; mu0 in SI)
+    //  (M the magnetisation; mu0 in SI), plus the load that presses a
+    //  resting fiber onto a wall or another (its buoyant weight, the field
+    //  torque over the half length)
     static double forceScale
     (
         double eta,
@@ -75,7 +79,8 @@ struct contactLaws
         double meanDiameter,
         double relativeSpeed,
         double perpendicularSpeed,
-        double magnetisation
+        double magnetisation,
+        double load
     );
 
     //- Friction resistance k, F_f = -k P dv: coulomb from the previous

@@ -275,7 +275,8 @@ double collide
         6*M_PI*eta*shape.a()*shape.resistance().YA()*w;
     // Force scale from the approach speed (the paper's viscous and
     // inertial terms with w* = w)
-    const double Fc = contactLaws::forceScale(eta, 960, 1e-4, 1e-5, w, w, 0);
+    const double Fc =
+        contactLaws::forceScale(eta, 960, 1e-4, 1e-5, w, w, 0, 0);
     // The lone contact's step limit (roughContact's floor)
     const double dtContact =
         loneContactStepLimit(shape, eta, Fc/(2*roughness), true);

@@ -181,6 +181,45 @@ TEST(boxKernel, interiorWeightsArePositiveTrilinear)
     }
 }
 
+TEST(boxKernel, positiveWeightsNextToWallsOnTheSameCells)
+{
+    // Between a wall and the last cell centre the force's weights fold the
+    // missing cell back (one negative); the drag rate's stay in [0, 1],
+    // sum to one, on the same cells in the same order, and equal the
+    // force's wherever no folding is needed
+    const Vector3d L(1.0, 0.5, 0.8);
+    const boxKernel kernel
+    (
+        Vector3d::Zero(), L, {8, 4, 10}, {true, true, false}
+    );
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    int folded = 0;
+    for (int sample = 0; sample < 2000; ++sample)
+    {
+        const Vector3d p(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
+        const boxKernel::stencil force(kernel.weights(p));
+        const boxKernel::stencil rate(kernel.positiveWeights(p));
+        const bool nearWall = p(2) < 0.04 || p(2) > L(2) - 0.04;
+        double sum = 0, smallest = 1;
+        for (std::size_t k = 0; k < force.size(); ++k)
+        {
+            EXPECT_EQ(rate[k].ijk, force[k].ijk);
+            EXPECT_GE(rate[k].weight, 0);
+            EXPECT_LE(rate[k].weight, 1);
+            sum += rate[k].weight;
+            smallest = std::min(smallest, force[k].weight);
+            if (!nearWall)
+            {
+                EXPECT_NEAR(rate[k].weight, force[k].weight, 1e-15);
+            }
+        }
+        EXPECT_NEAR(sum, 1, 1e-13);
+        folded += nearWall && smallest < 0;
+    }
+    EXPECT_GT(folded, 100);
+}
+
 TEST(periodicBins, findsEveryPointWithinTheBinSizeAcrossPeriodicFaces)
 {
     const Vector3d L(1.0, 0.6, 0.5);

@@ -39,27 +39,23 @@ sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import (  # noqa: E402
     check_refused, make_case, run_solver)
 from fiberfoam.jeffery import (  # noqa: E402
-    cox_aspect_ratio, flow_gradient_angle, measured_period, read_history,
-    resistance)
+    cox_aspect_ratio, critical_field_rate, flow_gradient_angle,
+    magnetisation_for, measured_period, read_history)
 from fiberfoam.verdict import Verdict  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 GAMMA_DOT, L_FIBER, D_FIBER, ETA, H0 = 10.0, 1e-4, 1e-5, 0.096, 1000.0
-MU0 = 4e-7 * np.pi
 
 
 def model(ratio):
     """A, B, K, K_c for K/K_c = ratio, and the magnetisation giving it."""
     re = cox_aspect_ratio(L_FIBER / D_FIBER)
     s = re**2 + 1
-    A, B, Kc = GAMMA_DOT * re**2 / s, GAMMA_DOT / s, 2 * GAMMA_DOT * re / s
-    K = ratio * Kc
-    a = 0.5 * L_FIBER
-    _, _, YC = resistance(re)
-    M = K * 8 * np.pi * ETA * a**3 * YC / (MU0 * np.pi * D_FIBER**2 / 4
-                                            * L_FIBER * H0)
-    return re, A, B, K, Kc, M
+    A, B = GAMMA_DOT * re**2 / s, GAMMA_DOT / s
+    Kc = critical_field_rate(GAMMA_DOT, re)
+    M = magnetisation_for(ratio, GAMMA_DOT, L_FIBER, D_FIBER, ETA, H0)
+    return re, A, B, ratio * Kc, Kc, M
 
 
 def theory_angle(t, ratio):

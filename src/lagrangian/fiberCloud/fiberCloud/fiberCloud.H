@@ -258,6 +258,21 @@ public:
             {
                 return magnetic_->magnetisation();
             }
+            //- The body force on a fiber of this shape
+            fiberCore::vector3 bodyForceOn
+            (
+                const fiberCore::fiberShape& shape
+            ) const
+            {
+                return bodyForce_->force(shape);
+            }
+
+            //- The largest torque of the field on a fiber
+            scalar largestFieldTorque() const
+            {
+                return magnetic_->largestFieldTorque();
+            }
+
             scalar meanSlip() const { return meanSlip_; }
             scalar meanPerpendicularSlip() const
             {

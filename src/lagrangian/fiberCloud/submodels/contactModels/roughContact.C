@@ -285,7 +285,9 @@ void Foam::contactModels::roughContact::setForceScale()
             cloud_.fiberDiameter(),
             parameters_.meanSlip,
             max(cloud_.meanPerpendicularSlip(), referenceVelocity_),
-            cloud_.magnetisation()
+            cloud_.magnetisation(),
+            cloud_.bodyForceOn(shape_).norm()
+          + cloud_.largestFieldTorque()/(0.5*shape_.length())
         );
 }
 

@@ -79,12 +79,21 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
     const scalar heldDrag
 )
 {
+    // The force keeps its moment (a weight may be negative next to a
+    // wall); the held drag, a damping rate, is spread with positive
+    // weights over the same cells
     const shearBox& box = cloud_.box();
-    for (const fiberCore::kernelWeight& c : kernel_.weights(toEigen(p)))
+    const fiberCore::boxKernel::stencil cells(kernel_.weights(toEigen(p)));
+    const fiberCore::boxKernel::stencil rates
+    (
+        kernel_.positiveWeights(toEigen(p))
+    );
+    for (std::size_t k = 0; k < cells.size(); ++k)
     {
+        const fiberCore::kernelWeight& c = cells[k];
         const label index = box.index(c.ijk);
         const vector fc(c.weight*f);
-        const scalar kc(c.weight*heldDrag);
+        const scalar kc(rates[k].weight*heldDrag);
         if (box.ownerProc(index) == Pstream::myProcNo())
         {
             source_[box.ownerCell(index)] += fc;

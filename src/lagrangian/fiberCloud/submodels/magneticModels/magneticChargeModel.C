@@ -455,6 +455,18 @@ Foam::magneticModels::magneticChargeModel::meetingPolesStepLimit() const
 }
 
 
+Foam::scalar
+Foam::magneticModels::magneticChargeModel::largestFieldTorque() const
+{
+    return fieldTorque_
+      ? 0.5*fiberCore::magneticCharges::fieldTorqueScale
+        (
+            cloud_.fiberLength(), cloud_.fiberDiameter(), M_, H0_
+        )
+      : 0;
+}
+
+
 Foam::scalar Foam::magneticModels::magneticChargeModel::maxDeltaT() const
 {
     if (!fieldTorque_ || M_*H0_ == 0)

@@ -174,6 +174,8 @@ public:
 
         virtual scalar meetingPolesStepLimit() const;
 
+        virtual scalar largestFieldTorque() const;
+
         virtual void update();
 
         virtual void addTo

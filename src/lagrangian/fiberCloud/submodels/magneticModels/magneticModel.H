@@ -103,6 +103,10 @@ public:
         //- The same for poles that meet, the stiffest a pair can be
         virtual scalar meetingPolesStepLimit() const = 0;
 
+        //- The field torque's largest magnitude (at 45 degrees to the
+        //  field); zero without it
+        virtual scalar largestFieldTorque() const = 0;
+
         //- Gather the step's sources
         virtual void update() = 0;
 

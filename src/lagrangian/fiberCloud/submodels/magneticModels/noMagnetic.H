@@ -69,6 +69,11 @@ public:
             return GREAT;
         }
 
+        virtual scalar largestFieldTorque() const
+        {
+            return 0;
+        }
+
         virtual void update()
         {}
 
