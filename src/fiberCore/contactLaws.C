@@ -59,11 +59,14 @@ double fiberCore::contactLaws::forceScale
     const double load
 )
 {
-    return 1.5*M_PI*eta*meanLength*relativeSpeed
+    return std::max
+    (
+        1.5*M_PI*eta*meanLength*relativeSpeed
       + 0.5*rho*meanDiameter*meanLength*perpendicularSpeed*perpendicularSpeed
       + mu0/(4*M_PI)*(M_PI*M_PI/16)*magnetisation*magnetisation
-       *meanDiameter*meanDiameter
-      + load;
+       *meanDiameter*meanDiameter,
+        load
+    );
 }
 
 

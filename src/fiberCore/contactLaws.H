@@ -14,8 +14,9 @@ Description
     to the other body:
 
     Normal (continuous; roughness delta, d0 = D_i/4, force scale F_c, the
-    paper's with the load of a resting fiber added, so that a fiber pressed
-    by its weight or the field torque stays within the roughness):
+    paper's or the load of a resting fiber where that is larger, so that a
+    fiber pressed by its weight or the field torque stays within the
+    roughness):
         F_n = -F_c exp(-(d + delta)/d0) n     d <= -delta
         F_n = -F_c (1/2 - d/(2 delta)) n      -delta < d <= delta
         F_n = 0                               d > delta
@@ -68,9 +69,9 @@ struct contactLaws
     );
 
     //- Force scale F_c from the fiber means: viscous, inertial, magnetic
-    //  (M the magnetisation; mu0 in SI), plus the load that presses a
-    //  resting fiber onto a wall or another (its buoyant weight, the field
-    //  torque over the half length)
+    //  (M the magnetisation; mu0 in SI), or the load that presses a
+    //  resting fiber onto a wall or another (its buoyant weight and the
+    //  field torque over the half length) where that is larger
     static double forceScale
     (
         double eta,

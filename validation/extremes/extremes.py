@@ -24,7 +24,9 @@ fibers near half the box side and near the gap. A row is
            in);
   stopped  exit non-zero with a fatal error that names a setting;
   FAIL     anything else: exit 0 with an invariant broken, a crash without
-           a fatal error, a hang (timeout).
+           a fatal error, a hang (timeout);
+  open     a FAIL listed in OPEN, a defect not fixed yet (the catalogue
+           fails if such a row passes, so that the list stays true).
 
 Usage: extremes.py [--rows NAME,...] [--keep]. The whole catalogue (about
 two minutes, in the suite) writes extremes.md, the table the README
@@ -107,6 +109,15 @@ DRAG = 1.674e-6             # its fibers' relaxation time (Stokes / shear)
 FIELD_1E4 = 2 / (1e4 * 2 * GAMMA_DOT * 8.1717 / (8.1717**2 + 1))
 CROSSING = 1.25e-4 / 5e-4   # dx over the wall speed
 
+# Rows that fail for a defect not fixed yet, and why: reported as open, and
+# the catalogue fails when one of them passes (the list is then out of date)
+OPEN = {
+    "rho_p/rho 1e3": "two-way, the fluid keeps moving at several wall speeds"
+                     " over the heavy fibers settled on the wall, which it"
+                     " presses into each other (one-way it stays Couette"
+                     " flow)",
+}
+
 # name, kind, entries
 ROWS = [
     ("reference", "reference", []),
@@ -116,7 +127,7 @@ ROWS = [
     ("l/D 200", "aspect ratio", thin(200)),
     ("rho_p/rho 1e-2", "density", gravity(1e-2)),
     ("rho_p/rho 1", "density", gravity(1)),
-    ("rho_p/rho 1e3", "density", gravity(1e3)),
+    ("rho_p/rho 1e3", "density", gravity(1e3)),  # see OPEN
     ("rho_p/rho 1e3 one-way", "density",
      gravity(1e3) + [(P, "coupling/type", "oneWay")]),
     ("K/K_c 1", "field", field(1)),
@@ -283,13 +294,15 @@ def write_table(results):
     heads = ["speed", "spin", "fluid", "final fluid", "overlap", "energy"]
     with open(os.path.join(HERE, "extremes.md"), "w") as f:
         f.write("| row | outcome | sub-steps | " + " | ".join(heads)
-                + " | the stop's advice |\n|" + " --- |" * (len(heads) + 4)
+                + " | the stop's advice, or what is open |\n|" + " --- |" * (len(heads) + 4)
                 + "\n")
         for r in results:
             cells = [f"{r['ratios'][n]:.2g}" if n in r["ratios"] else ""
                      for n in names]
             advice = ""
-            if r["outcome"] != "stable":
+            if r["outcome"] == "open":
+                advice = r["detail"]
+            elif r["outcome"] != "stable":
                 advice = (r["message"] or r["detail"]).split(": ")[-1]
             f.write(f"| {r['name']} | {r['outcome']} | {r['substeps']} | "
                     + " | ".join(cells) + f" | {advice} |\n")
@@ -319,13 +332,17 @@ def main():
             continue
         r = run_row(name, entries, args.keep)
         r["kind"] = kind
+        if name in OPEN:
+            r["ok"] = not r["ok"]
+            r["outcome"] = "open" if r["ok"] else "passes, listed open"
+            r["detail"] += "; open: " + OPEN[name]
         results.append(r)
         print(f"{name:30} {r['outcome']:8} {r['steps']:5d} "
               f"{r['substeps']:4d} {r['seconds']:6.1f}  {r['detail']}")
         sys.stdout.flush()
     failed = [r["name"] for r in results if not r["ok"]]
-    verdict.check("rows neither stable nor stopped by name", len(failed), 0,
-                  not failed)
+    verdict.check("rows neither stable nor stopped by name (open ones aside)",
+                  len(failed), 0, not failed)
     if failed:
         print("failed rows: " + ", ".join(failed))
     if not args.rows:

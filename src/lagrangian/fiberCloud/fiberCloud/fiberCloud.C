@@ -16,6 +16,7 @@ License
 #include "wallPolyPatch.H"
 #include "fvmSup.H"
 #include "spheroidStresslet.H"
+#include "sceneEstimates.H"
 #include "dictionaryKeys.H"
 
 #include <algorithm>
@@ -408,6 +409,70 @@ void Foam::fiberCloud::printScene() const
     }
     warnAbove("volume fraction", phi, maxValidatedVolumeFraction);
     warnAbove("n l^3", nl3, maxValidatedNumberDensity);
+    printTermShares(shape, N/V);
+}
+
+
+void Foam::fiberCloud::printTermShares
+(
+    const fiberCore::fiberShape& shape,
+    const scalar n
+) const
+{
+    if (!(shearRate_ > 0))
+    {
+        Info<< "Terms: no shear, so no shares against the shear's force"
+            << nl << endl;
+        return;
+    }
+    const fiberCore::sceneEstimates shares
+    (
+        shape, fluidViscosity(), shearRate_, n,
+        bodyForce_->force(shape).norm(), magnetic_->largestFieldTorque(),
+        magnetic_->magnetisation()
+    );
+
+    // A term that is on with a share below 'negligible' could be switched
+    // off; one that is off with a share above it is missing
+    const scalar negligible = 1e-2;
+    Info<< "Terms (share of the force or torque on a typical fiber against"
+        << " the shear's; negligible below " << negligible << "):" << nl;
+    auto report = [&]
+    (
+        const char* term,
+        const scalar share,
+        const bool on,
+        const char* setting
+    )
+    {
+        Info<< "    " << term << ' ' << share << (on ? "" : " (off)");
+        if (on && share < negligible)
+        {
+            Info<< ": negligible, " << setting << " would leave the motion"
+                << " within about " << share;
+        }
+        Info<< nl;
+    };
+    report("particle inertia (Stokes)", shares.inertia, particleInertia_,
+        "particleInertia false");
+    report("body force", shares.bodyForce, shares.bodyForce > 0,
+        "bodyForce none");
+    report("field torque", shares.fieldTorque, shares.fieldTorque > 0,
+        "fieldTorque false");
+    report("magnetic pairs at the mean spacing", shares.magneticPairs,
+        shares.magneticPairs > 0, "magnetic none (the pole sums are most of"
+        " the cloud's time)");
+    report("contacts (n l^3, fibers an orbit sweeps)", shares.contacts,
+        contact_->type() != "none", "contact none (saves the contact search"
+        " and its sub-steps)");
+    Info<< endl;
+    if (contact_->type() == "none" && shares.contacts > 1)
+    {
+        WarningInFunction
+            << "n l^3 = " << shares.contacts << ": the fibers meet within"
+            << " each orbit, and with contact none they pass through each"
+            << " other; set contact type roughContact" << endl;
+    }
 }
 
 

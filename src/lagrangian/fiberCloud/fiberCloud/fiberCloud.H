@@ -175,6 +175,15 @@ private:
         //  validated range
         void printScene() const;
 
+        //- Print each term's share of the force or torque on a typical
+        //  fiber (fiberCore::sceneEstimates) at number density n, which
+        //  are negligible, and warn where one that matters is off
+        void printTermShares
+        (
+            const fiberCore::fiberShape& shape,
+            const scalar n
+        ) const;
+
         //- Add a fiber's stress, of stresslet S, solved at v, omega with
         //  the laws at zLaw (the axis z0 turning by omega over lever)
         void addStress

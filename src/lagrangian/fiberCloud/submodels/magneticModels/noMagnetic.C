@@ -31,7 +31,17 @@ Foam::magneticModels::noMagnetic::noMagnetic
 )
 :
     magneticModel(dict, cloud)
-{}
+{
+    // A field given beside type none is not applied: say so
+    const scalar H0 = dict.getOrDefault<scalar>("H0", 0);
+    if (H0 > 0)
+    {
+        WarningInFunction
+            << "magnetic type none: the field H0 = " << H0 << " A/m the"
+            << " dictionary gives is not applied (no charges, no field"
+            << " torque); set type magneticCharges to apply it" << endl;
+    }
+}
 
 
 // ************************************************************************* //
