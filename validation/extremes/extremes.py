@@ -47,7 +47,8 @@ sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case  # noqa: E402
 from fiberfoam.foamFields import (  # noqa: E402
     read_dictionary_scalars, read_internal_field, time_directories)
-from fiberfoam.jeffery import magnetisation_for, read_history  # noqa: E402
+from fiberfoam.jeffery import (  # noqa: E402
+    cox_aspect_ratio, critical_field_rate, magnetisation_for, read_history)
 from fiberfoam.verdict import Verdict  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -104,10 +105,28 @@ def gravity(ratio):
 ONE_AT_WALL = [(P, "initialFibers",
                 "{ type fromFile; file \"constant/fiberPositions\"; }")]
 NO_CONTACT = [(P, "contact", "{ type none; }")]
-LONE_CONTACT = 1.443e-4     # the reference scene's, printed at start-up
-DRAG = 1.674e-6             # its fibers' relaxation time (Stokes / shear)
-FIELD_1E4 = 2 / (1e4 * 2 * GAMMA_DOT * 8.1717 / (8.1717**2 + 1))
-CROSSING = 1.25e-4 / 5e-4   # dx over the wall speed
+
+
+def reference_scales():
+    """The reference scene's stiff time scales, from one step of it: the
+    lone contact's stable step and the fibers' drag relaxation (the Stokes
+    number over the shear rate), as its start-up prints them; the field
+    torque's 2/K at K/K_c = 1e4; the cell-crossing time dx/U_wall."""
+    case = make_case(CASE, os.path.join(RUNS, "scales"), step(5e-3)[:1] + [
+        ("controlDict", "endTime", 5e-3)])
+    log = subprocess.run(["fiberFoam"], cwd=case, capture_output=True,
+                         text=True, check=True).stdout
+    number = r"([-+0-9.eE]+)"
+    prm = read_dictionary_scalars(os.path.join(case, "system/caseParameters"))
+    shutil.rmtree(case)
+    return {
+        "contact": float(re.search(r"lone contact " + number, log).group(1)),
+        "drag": float(re.search(r"Stokes gammaDot tau_p\s+" + number,
+                                log).group(1)) / GAMMA_DOT,
+        "field": 2 / (1e4 * critical_field_rate(GAMMA_DOT,
+                                                cox_aspect_ratio(L / D))),
+        "crossing": prm["Lz"] / prm["nz"] / prm["Uwall"],
+    }
 
 # Rows that fail for a defect not fixed yet, and why: reported as open, and
 # the catalogue fails when one of them passes (the list is then out of date)
@@ -118,48 +137,52 @@ OPEN = {
                      " flow)",
 }
 
-# name, kind, entries
-ROWS = [
-    ("reference", "reference", []),
-    ("one-way", "coupling", [(P, "coupling/type", "oneWay")]),
-    ("l/D 3", "aspect ratio", thin(3)),
-    ("l/D 100", "aspect ratio", thin(100)),
-    ("l/D 200", "aspect ratio", thin(200)),
-    ("rho_p/rho 1e-2", "density", gravity(1e-2)),
-    ("rho_p/rho 1", "density", gravity(1)),
-    ("rho_p/rho 1e3", "density", gravity(1e3)),  # see OPEN
-    ("rho_p/rho 1e3 one-way", "density",
-     gravity(1e3) + [(P, "coupling/type", "oneWay")]),
-    ("K/K_c 1", "field", field(1)),
-    ("K/K_c 100", "field", field(100)),
-    ("K/K_c 1e4", "field", field(1e4)),
-    ("K/K_c 1e4 contact none", "field", field(1e4) + NO_CONTACT),
-    ("phi 5 %", "volume fraction",
-     box(3e-4) + [(P, "initialFibers/number", 172)]),
-    ("phi 10 %", "volume fraction",
-     box(3e-4) + [(P, "initialFibers/number", 344)]),
-    ("dt 0.1 x contact", "time step", step(0.1 * LONE_CONTACT)),
-    ("dt 100 x contact", "time step", step(100 * LONE_CONTACT)),
-    ("dt 0.1 x drag", "time step", step(0.1 * DRAG)),
-    ("dt 100 x drag", "time step", step(100 * DRAG)),
-    ("dt 0.1 x field at K/K_c 1e4", "time step",
-     field(1e4) + NO_CONTACT + step(0.1 * FIELD_1E4)),
-    ("dt 100 x field at K/K_c 1e4", "time step",
-     field(1e4) + NO_CONTACT + step(100 * FIELD_1E4)),
-    ("dt 0.1 x crossing", "time step", step(0.1 * CROSSING)),
-    ("dt 100 x crossing", "time step", step(100 * CROSSING)),
-    ("fiber on a wall 8^3", "wall", ONE_AT_WALL + box(5e-4, cells=8)),
-    ("l 0.45 L", "length",
-     [(P, "fibers/length", 2.25e-4), (P, "fibers/diameter", 2.25e-5),
-      (P, "initialFibers/number", 8), (P, "contact/roughness", 1.1e-6)]),
-    ("l 0.55 L", "length",
-     [(P, "fibers/length", 2.75e-4), (P, "fibers/diameter", 2.75e-5),
-      (P, "initialFibers/number", 4), (P, "contact/roughness", 1.4e-6)]),
-    ("l 0.9 Lz contact none", "length",
-     box(1e-3, gap=2.5e-4, cells=8, cells_z=2) + NO_CONTACT
-     + [(P, "fibers/length", 2.25e-4), (P, "initialFibers/number", 10),
-        ("caseParameters", "Uwall", 2.5e-4)]),
-]
+def catalogue(scales):
+    """The rows: name, kind, entries; the time step rows scale the
+    reference scene's stiff time scales."""
+    contact, drag = scales["contact"], scales["drag"]
+    field_step, crossing = scales["field"], scales["crossing"]
+    return [
+        ("reference", "reference", []),
+        ("one-way", "coupling", [(P, "coupling/type", "oneWay")]),
+        ("l/D 3", "aspect ratio", thin(3)),
+        ("l/D 100", "aspect ratio", thin(100)),
+        ("l/D 200", "aspect ratio", thin(200)),
+        ("rho_p/rho 1e-2", "density", gravity(1e-2)),
+        ("rho_p/rho 1", "density", gravity(1)),
+        ("rho_p/rho 1e3", "density", gravity(1e3)),  # see OPEN
+        ("rho_p/rho 1e3 one-way", "density",
+         gravity(1e3) + [(P, "coupling/type", "oneWay")]),
+        ("K/K_c 1", "field", field(1)),
+        ("K/K_c 100", "field", field(100)),
+        ("K/K_c 1e4", "field", field(1e4)),
+        ("K/K_c 1e4 contact none", "field", field(1e4) + NO_CONTACT),
+        ("phi 5 %", "volume fraction",
+         box(3e-4) + [(P, "initialFibers/number", 172)]),
+        ("phi 10 %", "volume fraction",
+         box(3e-4) + [(P, "initialFibers/number", 344)]),
+        ("dt 0.1 x contact", "time step", step(0.1 * contact)),
+        ("dt 100 x contact", "time step", step(100 * contact)),
+        ("dt 0.1 x drag", "time step", step(0.1 * drag)),
+        ("dt 100 x drag", "time step", step(100 * drag)),
+        ("dt 0.1 x field at K/K_c 1e4", "time step",
+         field(1e4) + NO_CONTACT + step(0.1 * field_step)),
+        ("dt 100 x field at K/K_c 1e4", "time step",
+         field(1e4) + NO_CONTACT + step(100 * field_step)),
+        ("dt 0.1 x crossing", "time step", step(0.1 * crossing)),
+        ("dt 100 x crossing", "time step", step(100 * crossing)),
+        ("fiber on a wall 8^3", "wall", ONE_AT_WALL + box(5e-4, cells=8)),
+        ("l 0.45 L", "length",
+         [(P, "fibers/length", 2.25e-4), (P, "fibers/diameter", 2.25e-5),
+          (P, "initialFibers/number", 8), (P, "contact/roughness", 1.1e-6)]),
+        ("l 0.55 L", "length",
+         [(P, "fibers/length", 2.75e-4), (P, "fibers/diameter", 2.75e-5),
+          (P, "initialFibers/number", 4), (P, "contact/roughness", 1.4e-6)]),
+        ("l 0.9 Lz contact none", "length",
+         box(1e-3, gap=2.5e-4, cells=8, cells_z=2) + NO_CONTACT
+         + [(P, "fibers/length", 2.25e-4), (P, "initialFibers/number", 10),
+            ("caseParameters", "Uwall", 2.5e-4)]),
+    ]
 
 def write_positions(case):
     """One fiber along the flow, its surface 0.1 D above the bottom wall."""
@@ -314,7 +337,11 @@ def main():
     parser.add_argument("--keep", action="store_true",
                         help="keep the cases of rows that passed")
     args = parser.parse_args()
-    names = [n for n, _, _ in ROWS]
+    scales = reference_scales()
+    print("the reference scene's time scales [s]: " + ", ".join(
+        f"{k} {v:.3g}" for k, v in scales.items()))
+    rows = catalogue(scales)
+    names = [n for n, _, _ in rows]
     if args.rows:
         chosen = args.rows.split(",")
         unknown = [n for n in chosen if n not in names]
@@ -327,7 +354,7 @@ def main():
     results = []
     print(f"{'row':30} {'outcome':8} {'steps':>5} {'sub':>4} {'s':>6}  "
           "invariants or message")
-    for name, kind, entries in ROWS:
+    for name, kind, entries in rows:
         if name not in chosen:
             continue
         r = run_row(name, entries, args.keep)
