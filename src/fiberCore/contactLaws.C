@@ -98,6 +98,10 @@ double fiberCore::contactLaws::lubricationResistance
     const double overlap
 )
 {
+    if (law == lubrication::none)
+    {
+        return 0;
+    }
     double crossed, R;
     if (law == lubrication::reynolds)
     {
@@ -126,6 +130,10 @@ double fiberCore::contactLaws::wallLubricationResistance
     const double facing
 )
 {
+    if (law == lubrication::none)
+    {
+        return 0;
+    }
     const double R = law == lubrication::reynolds ? 4*a : 2*a;
     const double cap = 6*M_PI*eta*a*a/h;
     const double parallel = facing*eta*(A0 + A1*h/R)*std::pow(h/R, -1.5);

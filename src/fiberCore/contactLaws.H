@@ -57,7 +57,7 @@ namespace fiberCore
 struct contactLaws
 {
     enum class friction { coulomb, paper };
-    enum class lubrication { reynolds, paper };
+    enum class lubrication { reynolds, paper, none };
 
     //- Magnitude of the normal force (>= 0) at gap d
     static double normalForce

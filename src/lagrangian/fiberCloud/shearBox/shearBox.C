@@ -230,18 +230,6 @@ fiberCore::boxKernel Foam::shearBox::kernel() const
 }
 
 
-Foam::vector Foam::shearBox::wrap(const vector& p) const
-{
-    vector w(p);
-    for (direction d = 0; d < 2; ++d)
-    {
-        w[d] = origin_[d] + L_[d]*((p[d] - origin_[d])/L_[d]
-          - std::floor((p[d] - origin_[d])/L_[d]));
-    }
-    return w;
-}
-
-
 Foam::scalar Foam::shearBox::wallClearance
 (
     const vector& centre,

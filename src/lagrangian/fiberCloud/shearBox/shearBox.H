@@ -103,9 +103,6 @@ public:
         //- Cloud-in-cell deposition kernel on this lattice
         fiberCore::boxKernel kernel() const;
 
-        //- The periodic image of p inside the box in x and y
-        vector wrap(const vector& p) const;
-
         //- The height nearest z at which a fiber's centre keeps both of
         //  its ends D/2 from the walls (mid-gap where it does not fit at
         //  its angle), for unit axis, length and diameter

@@ -33,6 +33,14 @@ Foam::contactModels::roughContact::frictionNames
     { fiberCore::contactLaws::friction::paper, "paper" },
 });
 
+const Foam::Enum<fiberCore::contactLaws::lubrication>
+Foam::contactModels::roughContact::lubricationNames
+({
+    { fiberCore::contactLaws::lubrication::reynolds, "reynolds" },
+    { fiberCore::contactLaws::lubrication::paper, "paper" },
+    { fiberCore::contactLaws::lubrication::none, "none" },
+});
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -161,7 +169,6 @@ Foam::contactModels::roughContact::roughContact
         cloud.fiberLength(), cloud.fiberDiameter(), cloud.fiberDensity()
     ),
     parameters_(),
-    lubrication_(true),
     referenceVelocity_(dict.getOrDefault<scalar>("referenceVelocity", 0)),
     forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
     procBoxes_(Pstream::nProcs()),
@@ -188,26 +195,14 @@ Foam::contactModels::roughContact::roughContact
     parameters_.viscosity = cloud.fluidViscosity();
     parameters_.forceScale = 0;
 
-    const word lubrication(dict.get<word>("lubrication"));
-    if (lubrication == "reynolds" || lubrication == "paper")
+    parameters_.lubricationLaw = lubricationNames.get("lubrication", dict);
+    if
+    (
+        parameters_.lubricationLaw
+     == fiberCore::contactLaws::lubrication::none
+    )
     {
-        parameters_.lubricationLaw = lubrication == "reynolds"
-            ? fiberCore::contactLaws::lubrication::reynolds
-            : fiberCore::contactLaws::lubrication::paper;
-    }
-    else if (lubrication == "none")
-    {
-        lubrication_ = false;
-        parameters_.lubricationLaw =
-            fiberCore::contactLaws::lubrication::reynolds;
         parameters_.outerGap = 0;
-    }
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "lubrication " << lubrication << " is not one of: reynolds"
-            << " (the Reynolds-equation asymptotes), paper, none"
-            << exit(FatalIOError);
     }
 
     if (parameters_.roughness <= 0 || parameters_.friction < 0

@@ -83,14 +83,14 @@ class roughContact
     // Private Data
 
         static const Enum<fiberCore::contactLaws::friction> frictionNames;
+        static const Enum<fiberCore::contactLaws::lubrication>
+            lubricationNames;
 
         //- The cloud's fiber shape (every fiber has it)
         const fiberCore::fiberShape shape_;
 
         //- Laws and settings; forceScale is set each update()
         fiberCore::contactParameters parameters_;
-
-        bool lubrication_;
 
         scalar referenceVelocity_;
 
