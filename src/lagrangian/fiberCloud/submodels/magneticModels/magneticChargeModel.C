@@ -28,6 +28,18 @@ namespace magneticModels
 }
 
 
+const Foam::Enum
+<
+    Foam::magneticModels::magneticChargeModel::magnetisationLaw
+>
+Foam::magneticModels::magneticChargeModel::magnetisationLawNames
+({
+    { magnetisationLaw::constant, "constant" },
+    { magnetisationLaw::linear, "linear" },
+    { magnetisationLaw::saturating, "saturating" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
@@ -36,8 +48,8 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
 ) const
 {
     const dictionary& law = dict.subDict("magnetisation");
-    const word type(law.get<word>("type"));
-    if (type == "constant")
+    const magnetisationLaw type = magnetisationLawNames.get("type", law);
+    if (type == magnetisationLaw::constant)
     {
         const scalar M = law.get<scalar>("M");
         if (M < 0)
@@ -49,16 +61,10 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::readMagnetisation
         }
         return M;
     }
-    if (type != "linear" && type != "saturating")
-    {
-        FatalIOErrorInFunction(law)
-            << "magnetisation type " << type << " is not one of: constant"
-            << " (M), linear (susceptibility), saturating (susceptibility,"
-            << " saturation)" << exit(FatalIOError);
-    }
+    const bool saturating = type == magnetisationLaw::saturating;
     const scalar chi = law.get<scalar>("susceptibility");
-    const scalar Ms = type == "saturating" ? law.get<scalar>("saturation") : 0;
-    if (chi <= 0 || (type == "saturating" && Ms <= 0))
+    const scalar Ms = saturating ? law.get<scalar>("saturation") : 0;
+    if (chi <= 0 || (saturating && Ms <= 0))
     {
         FatalIOErrorInFunction(law)
             << "susceptibility and saturation must be positive"

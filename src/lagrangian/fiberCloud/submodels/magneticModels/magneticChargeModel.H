@@ -55,6 +55,7 @@ SourceFiles
 #include "periodicBins.H"
 #include "vector.H"
 #include "HashTable.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,6 +92,12 @@ class magneticChargeModel
         FixedList<vector, 2> wallForces;
         scalar stiffness;
     };
+
+
+    //- Laws for the fibers' magnetisation at the field H0
+    enum class magnetisationLaw { constant, linear, saturating };
+
+    static const Enum<magnetisationLaw> magnetisationLawNames;
 
 
     // Private Data
