@@ -49,8 +49,9 @@ fiberCore::sceneEstimates::sceneEstimates
     this->bodyForce = bodyForce/shearForce;
     fieldTorque = largestFieldTorque/shearTorque;
     const double q = M*0.25*M_PI*shape.diameter()*shape.diameter();
-    magneticPairs = magneticCharges::mu0/(4*M_PI)*q*q*std::cbrt(n*n)
-       /shearForce;
+    const double pull = magneticCharges::mu0/(4*M_PI)*q*q/shearForce;
+    magneticPairs = pull*std::cbrt(n*n);
+    touchingPoles = pull/(shape.diameter()*shape.diameter());
     contacts = n*std::pow(shape.length(), 3);
 }
 

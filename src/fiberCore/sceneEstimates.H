@@ -19,7 +19,9 @@ Description
         body force     |F_b|/F_s
         field torque   its largest value over T_s (= K/gamma_dot)
         magnetic pairs two poles M S (S = pi D^2/4) at the mean spacing
-                       n^(-1/3), (mu0/4 pi)(M S)^2 n^(2/3)/F_s
+                       n^(-1/3), (mu0/4 pi)(M S)^2 n^(2/3)/F_s, and a
+                       diameter apart (as in a chain), (mu0/4 pi)(M S)^2/
+                       (D^2 F_s)
         contacts       n l^3, the fibers a fiber's orbit sweeps
 
     so that the solver can say at start-up which switched-on terms are
@@ -44,6 +46,7 @@ struct sceneEstimates
     double bodyForce;
     double fieldTorque;
     double magneticPairs;
+    double touchingPoles;
     double contacts;
 
     //- The shares for fibers of this shape in a fluid of viscosity eta at

@@ -38,6 +38,12 @@ TEST(sceneEstimates, sharesScaleAsTheirForces)
     // the pairs' (spacing halved) doubles
     EXPECT_NEAR(h.bodyForce/s.bodyForce, 1, 1e-12);
     EXPECT_NEAR(h.magneticPairs/s.magneticPairs, 2, 1e-12);
+    // Poles a diameter apart against the mean spacing n^(-1/3)
+    EXPECT_NEAR
+    (
+        s.touchingPoles/s.magneticPairs,
+        std::pow(std::cbrt(1/n)/1e-5, 2), 1e-9
+    );
     EXPECT_NEAR(s.contacts, n*1e-12, 1e-15);
     EXPECT_NEAR(h.contacts/s.contacts, 8, 1e-12);
 
@@ -52,7 +58,7 @@ TEST(sceneEstimates, sharesScaleAsTheirForces)
     // Nothing on: no shares
     const sceneEstimates none(iron, eta, gammaDot, 0, 0, 0, 0);
     EXPECT_EQ(none.bodyForce + none.fieldTorque + none.magneticPairs
-      + none.contacts, 0);
+      + none.touchingPoles + none.contacts, 0);
 }
 
 TEST(sceneEstimates, refusesAStillFluid)

@@ -60,10 +60,18 @@ ETA, RHO, GAMMA_DOT, L, D, H0 = 0.096, 960.0, 1.0, 1e-4, 1e-5, 1e4
 STEPS = 50
 TIMEOUT = 600
 
-# Settings a stop may name: the message must contain one
-KNOBS = ("deltaT", "maxSubCycles", "roughness", "nCorrectors", "H0", " M",
+# A stop names a setting: one of these as a word, after advice to change it
+KNOBS = ("deltaT", "maxSubCycles", "roughness", "nCorrectors", "H0", "M",
          "length", "diameter", "number", "volumeFraction", "cutoff",
-         "contact", "Lx", "Lz", "box", "cells")
+         "contacts", "Lx", "Ly", "Lz", "nx", "ny", "nz", "fibers")
+ADVICE = re.compile(r"\b(lower|raise|set|shorten|enlarge|switch|use)\b")
+
+
+def names_a_setting(message):
+    advice = ADVICE.search(message or "")
+    return bool(advice) and any(
+        re.search(r"\b" + re.escape(k) + r"\b", message[advice.start():])
+        for k in KNOBS)
 
 
 def field(ratio):
@@ -171,6 +179,8 @@ def catalogue(scales):
          field(1e4) + NO_CONTACT + step(100 * field_step)),
         ("dt 0.1 x crossing", "time step", step(0.1 * crossing)),
         ("dt 100 x crossing", "time step", step(100 * crossing)),
+        ("dt 100 x crossing contact none", "time step",
+         NO_CONTACT + step(100 * crossing)),
         ("fiber on a wall 8^3", "wall", ONE_AT_WALL + box(5e-4, cells=8)),
         ("l 0.45 L", "length",
          [(P, "fibers/length", 2.25e-4), (P, "fibers/diameter", 2.25e-5),
@@ -202,6 +212,7 @@ def fatal_message(output):
 
 
 def log_values(log, pattern):
+    """Every match of pattern's group in the log, as floats (nan kept)."""
     return np.array([float(v) for v in re.findall(pattern, log)])
 
 
@@ -211,7 +222,7 @@ def invariants(case, log):
     u_wall = prm["Uwall"]
     dx = min(prm["Lx"] / prm["nx"], prm["Ly"] / prm["ny"],
              prm["Lz"] / prm["nz"])
-    number = r"([-+0-9.eE]+)"
+    number = r"([-+]?(?:[0-9.]+(?:[eE][-+]?[0-9]+)?|nan|inf))"
     length = float(re.search(r"l, D, l/D\s+" + number, log).group(1))
     diameter = float(re.search(r"l, D, l/D\s+\S+ m, " + number,
                                log).group(1))
@@ -234,6 +245,8 @@ def invariants(case, log):
 
     h = read_history(os.path.join(
         case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
+    if not h["t"].size:
+        raise ValueError("no fiber recorded")
     speed = np.sqrt(h["U_x"]**2 + h["U_y"]**2 + h["U_z"]**2)
     spin = np.sqrt(h["omega_x"]**2 + h["omega_y"]**2 + h["omega_z"]**2)
     counts = set(int(n) for n in re.findall(r"fiberCloud: (\d+) fibers",
@@ -285,15 +298,21 @@ def run_row(name, entries, keep):
     if status is None:
         outcome, detail, ok = "FAIL", f"hung (timeout {TIMEOUT} s)", False
     elif status != 0:
-        named = message and any(k in message for k in KNOBS)
+        named = names_a_setting(message)
         outcome = "stopped" if named else "FAIL"
         detail = message or f"exit {status} without a fatal error: " + \
             " ".join(output.splitlines()[-3:])
         ok = bool(named)
     else:
-        checks = invariants(case, output)
+        try:
+            checks = invariants(case, output)
+        except (ValueError, AttributeError, IndexError) as e:
+            checks = [("readable results", np.nan, 0)]
+            output += f"\nunreadable results: {e}"
         ratios = {n: v / b for n, v, b in checks[1:]}
-        broken = [f"{n} {v:.3g} > {b:g}" for n, v, b in checks if v > b]
+        # not (v <= b): a NaN breaks the bound
+        broken = [f"{n} {v:.3g} > {b:g}" for n, v, b in checks
+                  if not v <= b]
         ok = not broken and steps >= STEPS
         outcome = "stable" if ok else "FAIL"
         detail = "; ".join(broken) if broken else ", ".join(
@@ -309,14 +328,15 @@ def run_row(name, entries, keep):
 
 def write_table(results):
     """extremes.md: each stable row's invariants as fractions of their
-    bounds, each stop's advice."""
+    bounds (the console prints value and bound), each stop's advice."""
     names = ["fiber speed/U_ref", "fiber spin/omega_ref",
              "fluid speed/max(U_wall, fibers)",
              "final fluid speed/max(U_ref, fibers)", "overlap/roughness",
              "fluid energy/(Couette + fibers)"]
     heads = ["speed", "spin", "fluid", "final fluid", "overlap", "energy"]
     with open(os.path.join(HERE, "extremes.md"), "w") as f:
-        f.write("| row | outcome | sub-steps | " + " | ".join(heads)
+        f.write("| row | outcome | sub-steps | " + " | ".join(
+            h + " (of bound)" if h == "speed" else h for h in heads)
                 + " | the stop's advice, or what is open |\n|" + " --- |" * (len(heads) + 4)
                 + "\n")
         for r in results:

@@ -20,6 +20,7 @@ License
 #include "dictionaryKeys.H"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <stdexcept>
 
@@ -419,6 +420,14 @@ void Foam::fiberCloud::printTermShares
     const scalar n
 ) const
 {
+    const bool contacts = contact_->type() != "none";
+    if (!contacts && n*pow3(length_) > 1)
+    {
+        WarningInFunction
+            << "n l^3 = " << n*pow3(length_) << ": the fibers meet within"
+            << " each orbit, and with contact none they pass through each"
+            << " other; set contact type roughContact" << endl;
+    }
     if (!(shearRate_ > 0))
     {
         Info<< "Terms: no shear, so no shares against the shear's force"
@@ -435,43 +444,61 @@ void Foam::fiberCloud::printTermShares
     // A term that is on with a share below 'negligible' could be switched
     // off; one that is off with a share above it is missing
     const scalar negligible = 1e-2;
-    Info<< "Terms (share of the force or torque on a typical fiber against"
-        << " the shear's; negligible below " << negligible << "):" << nl;
-    auto report = [&]
-    (
-        const char* term,
-        const scalar share,
-        const bool on,
-        const char* setting
-    )
+    Info<< "Terms against the shear's force or torque on a typical fiber"
+        << " (negligible below " << negligible << "):" << nl;
+    auto report = [&](const char* term, const scalar share, const bool on)
     {
         Info<< "    " << term << ' ' << share << (on ? "" : " (off)");
-        if (on && share < negligible)
-        {
-            Info<< ": negligible, " << setting << " would leave the motion"
-                << " within about " << share;
-        }
-        Info<< nl;
+        return on && share < negligible;
     };
-    report("particle inertia (Stokes)", shares.inertia, particleInertia_,
-        "particleInertia false");
-    report("body force", shares.bodyForce, shares.bodyForce > 0,
-        "bodyForce none");
-    report("field torque", shares.fieldTorque, shares.fieldTorque > 0,
-        "fieldTorque false");
-    report("magnetic pairs at the mean spacing", shares.magneticPairs,
-        shares.magneticPairs > 0, "magnetic none (the pole sums are most of"
-        " the cloud's time)");
-    report("contacts (n l^3, fibers an orbit sweeps)", shares.contacts,
-        contact_->type() != "none", "contact none (saves the contact search"
-        " and its sub-steps)");
-    Info<< endl;
-    if (contact_->type() == "none" && shares.contacts > 1)
+    if (report("particle inertia, Stokes number", shares.inertia,
+        particleInertia_))
+    {
+        Info<< ": negligible, particleInertia false would change the"
+            << " motion by about as much";
+    }
+    Info<< nl;
+    const bool bodyForce = bodyForce_->type() != "none";
+    if (report("body force/drag", shares.bodyForce, bodyForce))
+    {
+        Info<< ": negligible, bodyForce none";
+    }
+    Info<< nl;
+    const bool magnetic = magnetic_->type() != "none";
+    if (report("field torque/shear torque", shares.fieldTorque, magnetic))
+    {
+        Info<< ": negligible, fieldTorque false";
+    }
+    Info<< nl;
+    Info<< "    magnetic pairs/drag, at the mean spacing "
+        << shares.magneticPairs << ", poles a diameter apart (chained) "
+        << shares.touchingPoles << (magnetic ? "" : " (off)");
+    if (magnetic && shares.touchingPoles < negligible)
+    {
+        Info<< ": negligible, the pole sums (most of the cloud's time) could"
+            << " go: magnetic none"
+            << (shares.fieldTorque < negligible ? "" : ", which also drops"
+                " the field torque that matters");
+    }
+    Info<< nl;
+    if
+    (
+        report("contacts, n l^3 (fibers an orbit sweeps)", shares.contacts,
+            contacts)
+     && shares.bodyForce < negligible
+    )
+    {
+        Info<< ": few encounters and no weight on the walls, contact none"
+            << " (the walls then stop the fibers geometrically) saves the"
+            << " contact search and its sub-steps";
+    }
+    Info<< nl << endl;
+    if (!particleInertia_ && shares.inertia > negligible)
     {
         WarningInFunction
-            << "n l^3 = " << shares.contacts << ": the fibers meet within"
-            << " each orbit, and with contact none they pass through each"
-            << " other; set contact type roughContact" << endl;
+            << "particleInertia false, but the Stokes number "
+            << shares.inertia << " exceeds " << negligible
+            << ": set particleInertia true" << endl;
     }
 }
 
@@ -940,6 +967,19 @@ void Foam::fiberCloud::evolve()
                 FatalErrorInFunction
                     << "fiber " << p.id() << " at time "
                     << mesh_.time().timeName() << ": " << e.what()
+                    << exit(FatalError);
+            }
+            if
+            (
+                !std::isfinite(magSqr(p.U()))
+             || !std::isfinite(magSqr(p.omega()))
+            )
+            {
+                FatalErrorInFunction
+                    << "fiber " << p.id() << " at time "
+                    << mesh_.time().timeName() << ": velocity " << p.U()
+                    << ", angular velocity " << p.omega() << " are not"
+                    << " finite (sub-step " << dtSub << " s); lower deltaT"
                     << exit(FatalError);
             }
         }
