@@ -20,6 +20,16 @@ def make_case(template, case, entries=()):
     return case
 
 
+def write_fiber_positions(case, fibers):
+    """constant/fiberPositions, for initialFibers fromFile, with the given
+    (centre, axis) pairs of 3-sequences."""
+    rows = "".join(f"    (({c[0]} {c[1]} {c[2]}) ({a[0]} {a[1]} {a[2]}))\n"
+                   for c, a in fibers)
+    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
+                f"object fiberPositions; }}\nfibers\n(\n{rows});\n")
+
+
 def run_solver(case, solver="fiberFoam"):
     run(case, solver)
     return case

@@ -32,7 +32,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import (  # noqa: E402
-    make_case, run_parallel, run_solver, set_linear_couette)
+    make_case, run_parallel, run_solver, set_linear_couette,
+    write_fiber_positions)
 from fiberfoam.foamFields import set_entry  # noqa: E402
 from fiberfoam.jeffery import read_history  # noqa: E402
 
@@ -63,11 +64,8 @@ def collision_case(name):
         [(PROPERTIES, "contact", CONTACT % (5e-7, "none", 0, 1e-3)),
          (PROPERTIES, "bodyForce/type", "none"),
          ("controlDict", "endTime", 0.6)])
-    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
-                "object fiberPositions; }\nfibers (\n"
-                "((3.0e-4 5e-4 4.96e-4) (0 1 0))\n"
-                "((2.7e-4 5e-4 5.04e-4) (0 1 0))\n);\n")
+    write_fiber_positions(case, [((3.0e-4, 5e-4, 4.96e-4), (0, 1, 0)),
+                                 ((2.7e-4, 5e-4, 5.04e-4), (0, 1, 0))])
     set_linear_couette(case)
     return case
 

@@ -27,7 +27,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_solver  # noqa: E402
-from fiberfoam.cases import set_linear_couette  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    set_linear_couette, write_fiber_positions)
 from fiberfoam.jeffery import (  # noqa: E402
     cox_aspect_ratio, jeffery_period, read_history)
 
@@ -53,10 +54,7 @@ def drift_per_period(inertia, dt, scheme="midpoint"):
          ("controlDict", "deltaT", dt),
          ("controlDict", "endTime", end),
          ("controlDict", "writeInterval", end)])
-    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
-                "object fiberPositions; }\nfibers\n(\n"
-                "    ((5e-4 5e-4 5e-4) (0.5 0.6 0.3))\n);\n")
+    write_fiber_positions(case, [((5e-4, 5e-4, 5e-4), (0.5, 0.6, 0.3))])
     set_linear_couette(case)
     run_solver(case)
     h = read_history(

@@ -18,21 +18,13 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_solver, write_fiber_positions)
 from fiberfoam.jeffery import read_history  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 L, D, LZ = 1e-4, 1e-5, 1e-3
-
-
-def positions(case, fibers):
-    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
-                "object fiberPositions; }\nfibers\n(\n")
-        for c, a in fibers:
-            f.write(f"    (({c[0]} {c[1]} {c[2]}) ({a[0]} {a[1]} {a[2]}))\n")
-        f.write(");\n")
 
 
 def clearances(history):
@@ -74,9 +66,10 @@ def main():
         os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs",
                                                      "wallSettling"),
         common + [(PROPERTIES, "bodyForce/g", "(0 0 -400)")])
-    positions(settling, [((0.2e-3, 0.5e-3, 0.08e-3), (0.06, 0.2, 0.98)),
-                         ((0.5e-3, 0.5e-3, 0.06e-3), (0.7, 0, 0.7)),
-                         ((0.8e-3, 0.5e-3, 0.03e-3), (1, 0.1, 0.05))])
+    write_fiber_positions(settling, [
+        ((0.2e-3, 0.5e-3, 0.08e-3), (0.06, 0.2, 0.98)),
+        ((0.5e-3, 0.5e-3, 0.06e-3), (0.7, 0, 0.7)),
+        ((0.8e-3, 0.5e-3, 0.03e-3), (1, 0.1, 0.05))])
     run_solver(settling)
 
     magnetic = ("{ type magneticCharges; H0 1000; direction (0 0 1); "
@@ -87,8 +80,9 @@ def main():
                                                      "wallPulled"),
         common + [(PROPERTIES, "bodyForce", "{ type none; }"),
                   (PROPERTIES, "magnetic", magnetic)])
-    positions(pulled, [((0.3e-3, 0.5e-3, 0.94e-3), (0.1, 0, 1)),
-                       ((0.7e-3, 0.5e-3, 0.935e-3), (0, 0.3, 1))])
+    write_fiber_positions(pulled, [
+        ((0.3e-3, 0.5e-3, 0.94e-3), (0.1, 0, 1)),
+        ((0.7e-3, 0.5e-3, 0.935e-3), (0, 0.3, 1))])
     run_solver(pulled)
 
     passed = (int(check("settling onto the bottom wall", settling, 3))

@@ -44,7 +44,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case  # noqa: E402
+from fiberfoam.cases import make_case, write_fiber_positions  # noqa: E402
 from fiberfoam.foamFields import (  # noqa: E402
     read_dictionary_scalars, read_internal_field, time_directories)
 from fiberfoam.jeffery import (  # noqa: E402
@@ -194,14 +194,6 @@ def catalogue(scales):
             ("caseParameters", "Uwall", 2.5e-4)]),
     ]
 
-def write_positions(case):
-    """One fiber along the flow, its surface 0.1 D above the bottom wall."""
-    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
-                "object fiberPositions; }\nfibers\n(\n"
-                f"    ((2.5e-4 2.5e-4 {0.6 * D}) (1 0 0))\n);\n")
-
-
 def fatal_message(output):
     """The text of the first fatal error, on one line, or None."""
     match = re.search(r"--> FOAM FATAL (?:IO )?ERROR.*?\n(.*?)\n\s*\n",
@@ -280,7 +272,8 @@ def run_row(name, entries, keep):
     case = os.path.join(RUNS, re.sub(r"[^A-Za-z0-9.]+", "_", name))
     make_case(CASE, case, entries)
     if name.startswith("fiber on a wall"):
-        write_positions(case)
+        # One fiber along the flow, its surface 0.1 D above the bottom wall
+        write_fiber_positions(case, [((2.5e-4, 2.5e-4, 0.6 * D), (1, 0, 0))])
     start = time.time()
     with open(os.path.join(case, "log.fiberFoam"), "w") as log:
         try:
@@ -334,11 +327,11 @@ def write_table(results):
              "final fluid speed/max(U_ref, fibers)", "overlap/roughness",
              "fluid energy/(Couette + fibers)"]
     heads = ["speed", "spin", "fluid", "final fluid", "overlap", "energy"]
+    columns = (["row", "outcome", "sub-steps", "speed (of bound)"] + heads[1:]
+               + ["the stop's advice, or what is open"])
     with open(os.path.join(HERE, "extremes.md"), "w") as f:
-        f.write("| row | outcome | sub-steps | " + " | ".join(
-            h + " (of bound)" if h == "speed" else h for h in heads)
-                + " | the stop's advice, or what is open |\n|" + " --- |" * (len(heads) + 4)
-                + "\n")
+        f.write("| " + " | ".join(columns) + " |\n|"
+                + " --- |" * len(columns) + "\n")
         for r in results:
             cells = [f"{r['ratios'][n]:.2g}" if n in r["ratios"] else ""
                      for n in names]

@@ -28,7 +28,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_solver, write_fiber_positions)
 from fiberfoam.foamFields import read_dictionary_scalars  # noqa: E402
 from fiberfoam.jeffery import (  # noqa: E402
     cox_aspect_ratio, read_history, resistance)
@@ -74,11 +75,8 @@ def run_fiber(axis, coupling, cells, solver="fiberFoam"):
         [(PROPERTIES, "history/fibers", "all"),
          ("controlDict", "deltaT", delta_t(cells))]
         + [("caseParameters", n, cells) for n in ("nx", "ny", "nz")])
-    with open(os.path.join(case, "constant/fiberPositions"), "w") as f:
-        direction = "1 0 0" if axis == "parallel" else "0 1 0"
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
-                "object fiberPositions; }\n"
-                f"fibers ( ((5.01e-4 5.02e-4 5e-4) ({direction})) );\n")
+    direction = (1, 0, 0) if axis == "parallel" else (0, 1, 0)
+    write_fiber_positions(case, [((5.01e-4, 5.02e-4, 5e-4), direction)])
     from fiberfoam.foamFields import set_entry
     set_entry(case, PROPERTIES, "coupling/type", coupling)
     run_solver(case, solver)

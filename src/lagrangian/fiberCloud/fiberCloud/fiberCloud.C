@@ -20,8 +20,8 @@ License
 #include "dictionaryKeys.H"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -421,10 +421,11 @@ void Foam::fiberCloud::printTermShares
 ) const
 {
     const bool contacts = contact_->type() != "none";
-    if (!contacts && n*pow3(length_) > 1)
+    const scalar nl3 = n*pow3(length_);
+    if (!contacts && nl3 > 1)
     {
         WarningInFunction
-            << "n l^3 = " << n*pow3(length_) << ": the fibers meet within"
+            << "n l^3 = " << nl3 << ": the fibers meet within"
             << " each orbit, and with contact none they pass through each"
             << " other; set contact type roughContact" << endl;
     }

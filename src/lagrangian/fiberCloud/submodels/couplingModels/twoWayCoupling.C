@@ -81,12 +81,12 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
 {
     // The force keeps its moment (a weight may be negative next to a
     // wall); the held drag, a damping rate, is spread with positive
-    // weights over the same cells
+    // weights over the same cells (the stresslet's dipoles carry none)
     const shearBox& box = cloud_.box();
     const fiberCore::boxKernel::stencil cells(kernel_.weights(toEigen(p)));
     const fiberCore::boxKernel::stencil rates
     (
-        kernel_.positiveWeights(toEigen(p))
+        heldDrag > 0 ? kernel_.positiveWeights(toEigen(p)) : cells
     );
     for (std::size_t k = 0; k < cells.size(); ++k)
     {

@@ -291,6 +291,10 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
 )
 :
     magneticModel(dict, cloud),
+    shape_
+    (
+        cloud.fiberLength(), cloud.fiberDiameter(), cloud.fiberDensity()
+    ),
     H0_(dict.get<scalar>("H0")),
     direction_(dict.get<vector>("direction")),
     M_(0),
@@ -428,11 +432,7 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::stepLimitOfPairs
     }
     return fiberCore::loneContactStepLimit
     (
-        fiberCore::fiberShape
-        (
-            cloud_.fiberLength(), cloud_.fiberDiameter(), cloud_.fiberDensity()
-        ),
-        cloud_.fluidViscosity(), stiffness, cloud_.particleInertia()
+        shape_, cloud_.fluidViscosity(), stiffness, cloud_.particleInertia()
     );
 }
 
@@ -448,7 +448,7 @@ Foam::magneticModels::magneticChargeModel::meetingPolesStepLimit() const
 {
     // Two fibers' poles of charge M S in one place, each a ball of the
     // fiber's radius R: (mu0/4 pi) (M S)^2/R^3
-    const scalar R = 0.5*cloud_.fiberDiameter();
+    const scalar R = 0.5*shape_.diameter();
     const scalar q = M_*M_PI*sqr(R);
     return stepLimitOfPairs
     (
@@ -467,7 +467,7 @@ Foam::magneticModels::magneticChargeModel::largestFieldTorque() const
     return fieldTorque_
       ? 0.5*fiberCore::magneticCharges::fieldTorqueScale
         (
-            cloud_.fiberLength(), cloud_.fiberDiameter(), M_, H0_
+            shape_.length(), shape_.diameter(), M_, H0_
         )
       : 0;
 }
@@ -479,20 +479,16 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::maxDeltaT() const
     {
         return GREAT;
     }
-    const fiberCore::fiberShape shape
-    (
-        cloud_.fiberLength(), cloud_.fiberDiameter(), cloud_.fiberDensity()
-    );
     // The field torque's stiffness mu0 M S l H0 over the rotational drag
     // across the axis
     const scalar stiffness = fiberCore::magneticCharges::fieldTorqueScale
     (
-        shape.length(), shape.diameter(), M_, H0_
+        shape_.length(), shape_.diameter(), M_, H0_
     );
     const fiberCore::vector3 z(0, 0, 1), across(1, 0, 0);
     const scalar drag = across.dot
     (
-        fiberCore::spheroidDrag(shape, cloud_.fluidViscosity())
+        fiberCore::spheroidDrag(shape_, cloud_.fluidViscosity())
        .rotation(z)*across
     );
     return 2*drag/stiffness;

@@ -102,6 +102,9 @@ class magneticChargeModel
 
     // Private Data
 
+        //- The cloud's fiber shape (every fiber has it)
+        const fiberCore::fiberShape shape_;
+
         scalar H0_;
         vector direction_;
         scalar M_;
