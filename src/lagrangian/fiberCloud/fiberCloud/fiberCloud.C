@@ -466,7 +466,11 @@ void Foam::fiberCloud::printTermShares
     }
     Info<< nl;
     const bool magnetic = magnetic_->type() != "none";
-    if (report("field torque/shear torque", shares.fieldTorque, magnetic))
+    if
+    (
+        report("field torque/shear torque", shares.fieldTorque,
+            shares.fieldTorque > 0)
+    )
     {
         Info<< ": negligible, fieldTorque false";
     }
