@@ -82,32 +82,10 @@ fiberCore::boxKernel::boxKernel
 fiberCore::boxKernel::stencil
 fiberCore::boxKernel::weights(const Eigen::Vector3d& p) const
 {
-    return stencilAt(p, true);
-}
-
-
-fiberCore::boxKernel::stencil
-fiberCore::boxKernel::positiveWeights(const Eigen::Vector3d& p) const
-{
-    return stencilAt(p, false);
-}
-
-
-fiberCore::boxKernel::stencil
-fiberCore::boxKernel::stencilAt
-(
-    const Eigen::Vector3d& p,
-    const bool extrapolate
-) const
-{
     std::array<weights1D, 3> w;
     for (int d = 0; d < 3; ++d)
     {
-        double s = (p(d) - origin_(d))/spacing_(d) - 0.5;
-        if (!extrapolate && !periodic_[d])
-        {
-            s = std::min(std::max(s, 0.0), n_[d] - 1.0);
-        }
+        const double s = (p(d) - origin_(d))/spacing_(d) - 0.5;
         w[d] = linearWeights(s, n_[d], periodic_[d]);
     }
 
@@ -132,6 +110,23 @@ fiberCore::boxKernel::stencilAt
                 }
             }
         }
+    }
+    return result;
+}
+
+
+fiberCore::boxKernel::stencil
+fiberCore::boxKernel::dominatingWeights(const Eigen::Vector3d& p) const
+{
+    stencil result(weights(p));
+    double sum = 0;
+    for (const kernelWeight& c : result)
+    {
+        sum += std::abs(c.weight);
+    }
+    for (kernelWeight& c : result)
+    {
+        c.weight = std::abs(c.weight)*sum;
     }
     return result;
 }

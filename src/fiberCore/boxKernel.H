@@ -20,10 +20,17 @@ Description
     moment about any origin. Between the last cell centre and a wall the
     stencil's missing ghost cell is folded back by linear extrapolation from
     the two cells next to the wall, which keeps both moments (one weight is
-    then negative; positiveWeights() holds the point between the outer
-    centres instead, for rates that must stay positive). Across periodic
-    faces the cells are wrapped, and their unwrapped centres are returned
-    for moments.
+    then negative, and the weights' squares sum to more than one). Across
+    periodic faces the cells are wrapped, and their unwrapped centres are
+    returned for moments.
+
+    A point that samples the cells' velocity through the weights w and puts
+    a drag back through them couples the cells by the rank-one operator
+    w w^T. dominatingWeights() gives the rates d_c = |w_c| sum|w| on the
+    same cells: diag(d) - w w^T is positive semi-definite (diagonally
+    dominant), so a drag rate spread by them holds the whole exchange
+    implicitly, next to walls too, and stays positive. Away from walls
+    d = w.
 
 SourceFiles
     boxKernel.C
@@ -62,17 +69,6 @@ class boxKernel
         std::array<bool, 3> periodic_;
 
 
-    // Private member functions
-
-        //- The stencil of p: extrapolated beyond the outer cell centres
-        //  along walls, or with p held between them
-        std::array<kernelWeight, 8> stencilAt
-        (
-            const Eigen::Vector3d& p,
-            bool extrapolate
-        ) const;
-
-
 public:
 
     using stencil = std::array<kernelWeight, 8>;
@@ -98,11 +94,9 @@ public:
         //- Weights of the cells for a point p
         stencil weights(const Eigen::Vector3d& p) const;
 
-        //- The same cells, in the same order, with p held between the
-        //  outer cell centres along walls: weights in [0, 1] summing to
-        //  one, for a rate that must stay positive (a drag rate), whose
-        //  moment does not matter
-        stencil positiveWeights(const Eigen::Vector3d& p) const;
+        //- The same cells, in the same order, with the rates |w_c| sum|w|
+        //  that dominate the exchange w w^T (a drag rate's weights)
+        stencil dominatingWeights(const Eigen::Vector3d& p) const;
 };
 
 

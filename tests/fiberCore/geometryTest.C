@@ -181,12 +181,13 @@ TEST(boxKernel, interiorWeightsArePositiveTrilinear)
     }
 }
 
-TEST(boxKernel, positiveWeightsNextToWallsOnTheSameCells)
+TEST(boxKernel, dominatingWeightsHoldTheExchangeNextToWalls)
 {
     // Between a wall and the last cell centre the force's weights fold the
-    // missing cell back (one negative); the drag rate's stay in [0, 1],
-    // sum to one, on the same cells in the same order, and equal the
-    // force's wherever no folding is needed
+    // missing cell back (one negative, their squares summing to more than
+    // one); the drag rate's weights, on the same cells in the same order,
+    // stay positive, equal the force's wherever no folding is needed, and
+    // diag(d) - w w^T is positive semi-definite
     const Vector3d L(1.0, 0.5, 0.8);
     const boxKernel kernel
     (
@@ -199,23 +200,27 @@ TEST(boxKernel, positiveWeightsNextToWallsOnTheSameCells)
     {
         const Vector3d p(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
         const boxKernel::stencil force(kernel.weights(p));
-        const boxKernel::stencil rate(kernel.positiveWeights(p));
+        const boxKernel::stencil rate(kernel.dominatingWeights(p));
         const bool nearWall = p(2) < 0.04 || p(2) > L(2) - 0.04;
-        double sum = 0, smallest = 1;
+        Eigen::Matrix<double, 8, 1> w, d;
         for (std::size_t k = 0; k < force.size(); ++k)
         {
             EXPECT_EQ(rate[k].ijk, force[k].ijk);
             EXPECT_GE(rate[k].weight, 0);
-            EXPECT_LE(rate[k].weight, 1);
-            sum += rate[k].weight;
-            smallest = std::min(smallest, force[k].weight);
             if (!nearWall)
             {
                 EXPECT_NEAR(rate[k].weight, force[k].weight, 1e-15);
             }
+            w(k) = force[k].weight;
+            d(k) = rate[k].weight;
         }
-        EXPECT_NEAR(sum, 1, 1e-13);
-        folded += nearWall && smallest < 0;
+        const Eigen::Matrix<double, 8, 8> held
+        (
+            Eigen::Matrix<double, 8, 8>(d.asDiagonal()) - w*w.transpose()
+        );
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eigen(held);
+        EXPECT_GE(eigen.eigenvalues().minCoeff(), -1e-13);
+        folded += nearWall && w.minCoeff() < 0;
     }
     EXPECT_GT(folded, 100);
 }

@@ -24,9 +24,7 @@ fibers near half the box side and near the gap. A row is
            in);
   stopped  exit non-zero with a fatal error that names a setting;
   FAIL     anything else: exit 0 with an invariant broken, a crash without
-           a fatal error, a hang (timeout);
-  open     a FAIL listed in OPEN, a defect not fixed yet (the catalogue
-           fails if such a row passes, so that the list stays true).
+           a fatal error, a hang (timeout).
 
 Usage: extremes.py [--rows NAME,...] [--keep]. The whole catalogue (about
 two minutes, in the suite) writes extremes.md, the table the README
@@ -136,15 +134,6 @@ def reference_scales():
         "crossing": prm["Lz"] / prm["nz"] / prm["Uwall"],
     }
 
-# Rows that fail for a defect not fixed yet, and why: reported as open, and
-# the catalogue fails when one of them passes (the list is then out of date)
-OPEN = {
-    "rho_p/rho 1e3": "two-way, the fluid keeps moving at several wall speeds"
-                     " over the heavy fibers settled on the wall, which it"
-                     " presses into each other (one-way it stays Couette"
-                     " flow)",
-}
-
 def catalogue(scales):
     """The rows: name, kind, entries; the time step rows scale the
     reference scene's stiff time scales."""
@@ -158,7 +147,7 @@ def catalogue(scales):
         ("l/D 200", "aspect ratio", thin(200)),
         ("rho_p/rho 1e-2", "density", gravity(1e-2)),
         ("rho_p/rho 1", "density", gravity(1)),
-        ("rho_p/rho 1e3", "density", gravity(1e3)),  # see OPEN
+        ("rho_p/rho 1e3", "density", gravity(1e3)),
         ("rho_p/rho 1e3 one-way", "density",
          gravity(1e3) + [(P, "coupling/type", "oneWay")]),
         ("K/K_c 1", "field", field(1)),
@@ -328,7 +317,7 @@ def write_table(results):
              "fluid energy/(Couette + fibers)"]
     heads = ["speed", "spin", "fluid", "final fluid", "overlap", "energy"]
     columns = (["row", "outcome", "sub-steps", "speed (of bound)"] + heads[1:]
-               + ["the stop's advice, or what is open"])
+               + ["the stop's advice"])
     with open(os.path.join(HERE, "extremes.md"), "w") as f:
         f.write("| " + " | ".join(columns) + " |\n|"
                 + " --- |" * len(columns) + "\n")
@@ -336,9 +325,7 @@ def write_table(results):
             cells = [f"{r['ratios'][n]:.2g}" if n in r["ratios"] else ""
                      for n in names]
             advice = ""
-            if r["outcome"] == "open":
-                advice = r["detail"]
-            elif r["outcome"] != "stable":
+            if r["outcome"] != "stable":
                 advice = (r["message"] or r["detail"]).split(": ")[-1]
             f.write(f"| {r['name']} | {r['outcome']} | {r['substeps']} | "
                     + " | ".join(cells) + f" | {advice} |\n")
@@ -372,16 +359,12 @@ def main():
             continue
         r = run_row(name, entries, args.keep)
         r["kind"] = kind
-        if name in OPEN:
-            r["ok"] = not r["ok"]
-            r["outcome"] = "open" if r["ok"] else "passes, listed open"
-            r["detail"] += "; open: " + OPEN[name]
         results.append(r)
         print(f"{name:30} {r['outcome']:8} {r['steps']:5d} "
               f"{r['substeps']:4d} {r['seconds']:6.1f}  {r['detail']}")
         sys.stdout.flush()
     failed = [r["name"] for r in results if not r["ok"]]
-    verdict.check("rows neither stable nor stopped by name (open ones aside)",
+    verdict.check("rows neither stable nor stopped by name",
                   len(failed), 0, not failed)
     if failed:
         print("failed rows: " + ", ".join(failed))

@@ -80,13 +80,14 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
 )
 {
     // The force keeps its moment (a weight may be negative next to a
-    // wall); the held drag, a damping rate, is spread with positive
-    // weights over the same cells (the stresslet's dipoles carry none)
+    // wall); the held drag, a damping rate, is spread over the same cells
+    // with the weights that dominate the exchange through them (the
+    // stresslet's dipoles carry none)
     const shearBox& box = cloud_.box();
     const fiberCore::boxKernel::stencil cells(kernel_.weights(toEigen(p)));
     const fiberCore::boxKernel::stencil rates
     (
-        heldDrag > 0 ? kernel_.positiveWeights(toEigen(p)) : cells
+        heldDrag > 0 ? kernel_.dominatingWeights(toEigen(p)) : cells
     );
     for (std::size_t k = 0; k < cells.size(); ++k)
     {
