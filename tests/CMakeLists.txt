@@ -62,6 +62,13 @@ foreach(case couetteStartup fluidCrossCheck jefferyOrbit pulledFiber
         LABELS validation TIMEOUT 1800)
 endforeach()
 
+# What the knobs cost and buy: the suite runs the short version (the full
+# table is validation/tradeoffs/Allrun, whose output the README quotes)
+add_test(NAME validation.tradeoffs
+         COMMAND ${FIBERFOAM_DIR}/validation/tradeoffs/Allrun --short)
+set_tests_properties(validation.tradeoffs PROPERTIES
+    LABELS validation TIMEOUT 1800)
+
 # The vorticityPotentialFoam tutorial with fiberFoam alongside: its summary
 # checks the flux's settling and the difference between the two solvers
 add_test(NAME tutorial.forcedBox

@@ -363,6 +363,11 @@ void Foam::fiberCloud::printScene() const
         << "    volume fraction           " << phi << nl
         << "    n l^3                     " << nl3 << nl
         << "    I_perp/(rho 8 dx^3 (dx/2)^2) " << inertiaRatio << nl;
+    if (subStepFraction_ != 1)
+    {
+        Info<< "    sub-steps at " << subStepFraction_ << " of these limits"
+            << (subStepFraction_ > 1 ? ", beyond them" : "") << nl;
+    }
     printStepLimit
     (
         "contact: largest stable dt of a lone contact ",
@@ -716,6 +721,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     ),
     box_(mesh_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
+    subStepFraction_(dict_.getOrDefault<scalar>("subStepFraction", 1)),
     wallVelocities_(Zero),
     shearRate_(0),
     state_
@@ -745,6 +751,13 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         FatalIOErrorInFunction(dict_)
             << "maxSubCycles " << maxSubCycles_ << " must be at least 1 (the"
             << " most cloud sub-steps per fluid step)" << exit(FatalIOError);
+    }
+    if (!(subStepFraction_ > 0 && subStepFraction_ <= 2))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "subStepFraction " << subStepFraction_ << " must be in (0, 2]"
+            << " (the sub-step as a fraction of the stiffest stable step;"
+            << " 1 takes the stated limits)" << exit(FatalIOError);
     }
     wallVelocities_ = meanWallVelocities();
     shearRate_ =
@@ -787,7 +800,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
             "fibers", "initialFibers", "hydrodynamics",
             "sampling", "bodyForce", "coupling", "magnetic", "contact",
             "particleInertia", "orientationScheme", "maxSubCycles",
-            "history", "writeStress"
+            "subStepFraction", "history", "writeStress"
         }
     );
 
@@ -942,7 +955,7 @@ void Foam::fiberCloud::evolve()
                 return a.dt < b.dt;
             }
         );
-        const scalar limit = tightest.dt;
+        const scalar limit = subStepFraction_*tightest.dt;
         if (!subSteps || limit < dtSub*(1 - 1e-9))
         {
             left = max(label(std::ceil((dt - done)/limit - SMALL)), 1);

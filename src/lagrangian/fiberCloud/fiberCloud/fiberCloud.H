@@ -123,6 +123,9 @@ private:
         //- Most cloud sub-steps per fluid step that contacts may ask for
         label maxSubCycles_;
 
+        //- The sub-step as a fraction of the tightest step limit
+        scalar subStepFraction_;
+
         //- The walls' velocities (bottom, top) and their shear rate
         FixedList<vector, 2> wallVelocities_;
         scalar shearRate_;
