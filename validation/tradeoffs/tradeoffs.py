@@ -141,6 +141,13 @@ def cpu_seconds(case):
     return float(re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", log)[-1])
 
 
+def term_shares(case):
+    """The start-up's estimates of each term's share, as it prints them."""
+    log = open(os.path.join(case, "log.fiberFoam")).read()
+    block = re.search(r"^Terms against.*?\n((?:    .*\n)+)", log, re.M)
+    return [line.strip() for line in block.group(1).splitlines()]
+
+
 def measures(case):
     """What users read, from a run: the frames, <p_z^2> and the chained
     share at the end, the particle stress's mean over the second half."""
@@ -272,6 +279,9 @@ def main():
             measured.append((value, entries, max(e.values()), m["cost"]))
             lines.append(row_text(knob, value, e, m["cost"], ref["cost"]))
         results.append((knob, ref_value, measured))
+    shares = term_shares(cases["reference"])
+    lines += ["", "The reference's start-up estimates of the terms' shares:",
+              ""] + ["- " + line for line in shares]
     print("\n".join(lines))
 
     verdict = Verdict("tradeoffs")
