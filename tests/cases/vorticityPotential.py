@@ -14,12 +14,14 @@ The forced shear box of validation/fluidCrossCheck on 12^3 cells:
   - bad input: a graded mesh, a wall moving out of its plane, a
     non-Newtonian fluid, a negative step limit, an unknown time scheme,
     and a saved state from another mesh each stop the solver, naming the
-    cause.
+    cause; a misspelled key of system/vorticityPotentialDict draws a
+    warning that names it, and the run goes on.
 """
 
 import filecmp
 import os
 import shutil
+import subprocess
 import sys
 
 import numpy as np
@@ -134,15 +136,27 @@ CASES = [
 ]
 
 
+def misspelled():
+    case = prepared("vpMisspelled")
+    set_entry(case, "vorticityPotentialDict", "maxCourrant", 0.4)
+    done = subprocess.run([SOLVER], cwd=case, capture_output=True, text=True)
+    ok = done.returncode == 0 and \
+        "keyword maxCourrant is unknown here" in done.stdout + done.stderr
+    print(f"misspelled maxCourrant warned, the run goes on: "
+          f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
     schemes = ("RK4", "SBDF2")
     failures = sum(not restart(scheme) for scheme in schemes)
     failures += not parallel()
+    failures += not misspelled()
     for index, (name, change, words, command) in enumerate(CASES):
         case = prepared(f"vpBadInput{index}")
         change(case)
         failures += not check_refused(name, case, words, SOLVER, command)
-    total = len(CASES) + len(schemes) + 1
+    total = len(CASES) + len(schemes) + 2
     print(f"{total - failures} passed, {failures} failed")
     return 1 if failures else 0
 

@@ -64,6 +64,7 @@ IOdictionary controls
         IOobject::NO_WRITE
     )
 );
+warnUnknownKeys(controls, {"timeScheme", "maxDiffusionNumber", "maxCourant"});
 // A positive explicit step limit of the dictionary, or its default
 const auto stepLimit = [&controls](const word& key, const scalar byDefault)
 {

@@ -46,6 +46,7 @@ Usage
 #include "vorticityPotentialFlow.H"
 #include "eigenConversion.H"
 #include "fiberCloud.H"
+#include "dictionaryKeys.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
