@@ -11,7 +11,6 @@ License
 #include "fiberPacking.H"
 #include "fiberRodWriter.H"
 #include "surfaceFields.H"
-#include "clockValue.H"
 #include "eigenConversion.H"
 #include "wallPolyPatch.H"
 #include "fvmSup.H"
@@ -908,8 +907,13 @@ void Foam::fiberCloud::evolve()
     // Sub-steps where the contact stiffness or the field torque needs a
     // shorter step; the limit is read again at each sub-step, and the rest
     // of the step is split again where it has fallen below the sub-step
-    magnetic_->update();
-    contact_->update();
+    times_.newStep();
+    auto updatePairs = [this]
+    {
+        times_.time(cloudTimes::magnetic, [this]{ magnetic_->update(); });
+        times_.time(cloudTimes::contacts, [this]{ contact_->update(); });
+    };
+    updatePairs();
     label subSteps = 0, left = 1;
     scalar dtSub = dt, smallest = dt, done = 0;
     const char* limitedBy = "";
@@ -918,8 +922,7 @@ void Foam::fiberCloud::evolve()
     {
         if (subSteps)
         {
-            magnetic_->update();
-            contact_->update();
+            updatePairs();
         }
         // Each limit, what sets it, and the settings that would relax it
         struct stepLimit
@@ -971,38 +974,44 @@ void Foam::fiberCloud::evolve()
             smallest = min(smallest, dtSub);
             limitedBy = tightest.name;
         }
-        sampling_->update(U_);
-        for (fiberParticle& p : *this)
+        times_.time(cloudTimes::fiberSolves, [&]
         {
-            // The kernels' errors (invalid shape, singular system) name
-            // the quantity; the fiber and the time are added here
-            try
+            sampling_->update(U_);
+            for (fiberParticle& p : *this)
             {
-                evolveFiber(p, dtSub, dtSub/dt, slip, perpendicularSlip);
+                // The kernels' errors (invalid shape, singular system) name
+                // the quantity; the fiber and the time are added here
+                try
+                {
+                    evolveFiber(p, dtSub, dtSub/dt, slip, perpendicularSlip);
+                }
+                catch (const std::exception& e)
+                {
+                    FatalErrorInFunction
+                        << "fiber " << p.id() << " at time "
+                        << mesh_.time().timeName() << ": " << e.what()
+                        << exit(FatalError);
+                }
+                if
+                (
+                    !std::isfinite(magSqr(p.U()))
+                 || !std::isfinite(magSqr(p.omega()))
+                )
+                {
+                    FatalErrorInFunction
+                        << "fiber " << p.id() << " at time "
+                        << mesh_.time().timeName() << ": velocity " << p.U()
+                        << ", angular velocity " << p.omega() << " are not"
+                        << " finite (sub-step " << dtSub << " s); lower deltaT"
+                        << exit(FatalError);
+                }
             }
-            catch (const std::exception& e)
-            {
-                FatalErrorInFunction
-                    << "fiber " << p.id() << " at time "
-                    << mesh_.time().timeName() << ": " << e.what()
-                    << exit(FatalError);
-            }
-            if
-            (
-                !std::isfinite(magSqr(p.U()))
-             || !std::isfinite(magSqr(p.omega()))
-            )
-            {
-                FatalErrorInFunction
-                    << "fiber " << p.id() << " at time "
-                    << mesh_.time().timeName() << ": velocity " << p.U()
-                    << ", angular velocity " << p.omega() << " are not"
-                    << " finite (sub-step " << dtSub << " s); lower deltaT"
-                    << exit(FatalError);
-            }
-        }
-        fiberParticle::trackingData td(*this);
-        Cloud<fiberParticle>::move(*this, td, dtSub);
+        });
+        times_.time(cloudTimes::tracking, [&]
+        {
+            fiberParticle::trackingData td(*this);
+            Cloud<fiberParticle>::move(*this, td, dtSub);
+        });
         done += dtSub;
         ++subSteps;
         --left;
@@ -1048,9 +1057,12 @@ void Foam::fiberCloud::evolve()
     state_.set("nFibers", N);
     reduce(sumSpeed, sumOp<scalar>());
     reduce(maxSpin, maxOp<scalar>());
+    const scalar took = double(start.elapsed());
+    times_.finishStep(took);
+    times_.report(Info);
     Info<< "fiberCloud: " << N << " fibers, mean |U| "
         << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << ", took "
-        << double(start.elapsed()) << " s" << nl
+        << took << " s" << nl
         << "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "
         << torqueOnFibers_ << "; to fluid " << coupling_->forceToFluid()
         << " " << coupling_->torqueToFluid() << "; held drag rate K dt up to "

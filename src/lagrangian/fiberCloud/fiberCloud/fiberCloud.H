@@ -61,6 +61,7 @@ SourceFiles
 #include "magneticModel.H"
 #include "fiberHistory.H"
 #include "fiberStress.H"
+#include "cloudTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -119,6 +120,9 @@ private:
         autoPtr<couplingModel> coupling_;
         autoPtr<magneticModel> magnetic_;
         autoPtr<contactModel> contact_;
+
+        //- Where the cloud's time goes, by component
+        cloudTimes times_;
 
         //- Most cloud sub-steps per fluid step that contacts may ask for
         label maxSubCycles_;
