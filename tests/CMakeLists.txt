@@ -69,6 +69,16 @@ add_test(NAME validation.tradeoffs
 set_tests_properties(validation.tradeoffs PROPERTIES
     LABELS validation TIMEOUT 1800)
 
+# The empty shear box against the start-up series, and one fiber's Jeffery
+# period: each tutorial checks its tolerances
+foreach(name couette jefferyOrbit)
+    add_test(NAME tutorial.${name}
+             COMMAND bash -c ". ../../../etc/bashrc && ./Allclean && ./Allrun -check"
+             WORKING_DIRECTORY ${FIBERFOAM_DIR}/tutorials/fiberFoam/${name})
+    set_tests_properties(tutorial.${name} PROPERTIES LABELS tutorial
+        TIMEOUT 900)
+endforeach()
+
 # The vorticityPotentialFoam tutorial with fiberFoam alongside: its summary
 # checks the flux's settling and the difference between the two solvers
 add_test(NAME tutorial.forcedBox

@@ -27,7 +27,9 @@ is its cheapest value within the target; the script runs the recommended
 settings together and reports their error and cost.
 
 Writes tradeoffs.md (the tables the README quotes) and tradeoffs.png
-(cost against error, every knob). Usage: tradeoffs.py [--short] [--keep].
+(cost against error, every knob). Usage: tradeoffs.py [--short] [--keep]
+[--reuse] (--reuse keeps the finished runs of the same settings that an
+earlier --keep left).
 --short (the suite's version) runs the reference and the time step rows
 over 0.1 s, and checks that the time step's error falls as the step does,
 and that the sub-step fraction beyond the stated limits costs less.
@@ -92,9 +94,12 @@ def knobs(end):
         ("magnetic cutoff", "3 l",
          [(f"{c:g} l", [(P, "magnetic/cutoff", c * L)])
           for c in (2, 1.5, 1.2)]),
+        # the direct sum over the nearest images, and over one shell of
+        # copies too, which costs so much that it runs 0.1 s, for its cost
         ("periodicShells (direct sum)", "cut-off 3 l",
-         [(f"{s}", [(P, "magnetic/cutoff", 0), (P, "magnetic/periodicShells",
-                                                s)]) for s in (0, 1)]),
+         [("0", [(P, "magnetic/cutoff", 0)]),
+          ("1", [(P, "magnetic/cutoff", 0), (P, "magnetic/periodicShells", 1),
+                 (C, "endTime", 2 * FRAME)])]),
         ("wall reflections", "2",
          [(f"{k}", [(P, "magnetic/reflections", k)]) for k in (1, 0)]),
         ("lubrication", "reynolds, outerGap 0.2 D",
@@ -115,10 +120,18 @@ def knobs(end):
     ]
 
 
-def run(name, entries):
+def run(name, entries, reuse=False):
+    """The run of the reference scene with entries; with reuse, a finished
+    run of the same entries is kept."""
     case = os.path.join(RUNS, re.sub(r"[^A-Za-z0-9.]+", "_", name))
+    record = os.path.join(case, "entries")
+    if reuse and os.path.exists(record) and \
+            open(record).read() == repr(entries) and not stopped(case):
+        return case
     make_case(TEMPLATE, case, entries,
               skip=("fieldOn", "fieldOff", "*.png", "*.py", "__pycache__"))
+    with open(record, "w") as f:
+        f.write(repr(entries))
     try:
         run_solver(case)
     except RuntimeError:
@@ -237,6 +250,9 @@ def main():
                         help="the suite's version: the time step over 0.1 s")
     parser.add_argument("--keep", action="store_true",
                         help="keep the runs")
+    parser.add_argument("--reuse", action="store_true",
+                        help="keep the finished runs of the same settings "
+                             "that --keep left")
     args = parser.parse_args()
     end = 0.1 if args.short else 0.5
     horizon = 0.05 if args.short else 0.1
@@ -253,7 +269,7 @@ def main():
         for knob, _, values in rows for value, entries in values]
     with ThreadPoolExecutor(max_workers=2) as pool:
         cases = dict(zip([n for n, _ in jobs],
-                         pool.map(lambda j: run(*j), jobs)))
+                         pool.map(lambda j: run(*j, args.reuse), jobs)))
     ref = measures(cases["reference"])
     print(f"reference: <p_z^2> {ref['orientation']:.4f}, chained "
           f"{ref['chains']:.3f}, sigma_xz {ref['stress']:.4g} Pa, "
@@ -275,6 +291,12 @@ def main():
                              + " |" * 7)
                 continue
             m = measures(case)
+            if m["times"][-1] < ref["times"][-1] - 1e-9:
+                measured.append((value, entries, np.nan, m["cost"]))
+                lines.append(f"| {knob} | {value} | {m['cost']:.0f} | "
+                             f"{m['cost'] / ref['cost']:.2f} | cost only: "
+                             f"run to {m['times'][-1]:g} s |" + " |" * 4)
+                continue
             e = errors(m, ref, horizon)
             measured.append((value, entries, max(e.values()), m["cost"]))
             lines.append(row_text(knob, value, e, m["cost"], ref["cost"]))
@@ -299,7 +321,7 @@ def main():
         for target in TARGETS:
             choice, entries = recommended(results, target)
             name = f"recommended {target:g}"
-            case = run(name, base + entries)
+            case = run(name, base + entries, args.reuse)
             m = measures(case)
             err = max(errors(m, ref, horizon).values())
             text = ", ".join(f"{k} {v}" for k, v in choice.items())

@@ -1,8 +1,13 @@
 #!/usr/bin/python3
 """Summary of the couette tutorial: the plane-averaged velocity profile at
 each write time against the start-up series, and the moving wall's mean
-shear stress over nu*gammaDot. Writes couette.png."""
+shear stress over nu*gammaDot. Writes couette.png.
 
+--check: exit non-zero unless the profile is within 5e-3 U of the series at
+every write time and the wall stress within 1e-3 of nu*gammaDot at the end
+(ctest)."""
+
+import argparse
 import os
 import sys
 
@@ -13,6 +18,12 @@ from fiberfoam.couette import startup_velocity  # noqa: E402
 from fiberfoam.foamFields import (  # noqa: E402
     cell_centres, read_dictionary_scalars, read_function_object,
     read_internal_field, time_directories)
+from fiberfoam.verdict import Verdict  # noqa: E402
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--check", action="store_true",
+                    help="exit non-zero when a tolerance is missed")
+args = parser.parse_args()
 
 params = read_dictionary_scalars("system/caseParameters")
 h, U = params["Lz"], params["Uwall"]
@@ -27,12 +38,13 @@ z = levels * h
 print(f"couette: h = {h:g} m, U = {U:g} m/s, nu = {nu:g} m2/s, "
       f"viscous time h^2/nu = {h * h / nu:g} s")
 print(f"{'time [s]':>10} {'max |u - u_exact|/U':>22}")
-profiles = {}
+profiles, errors = {}, []
 for t in time_directories("."):
     ux = read_internal_field(os.path.join(t, "U"))[:, 0]
     mean = np.bincount(level_of_cell, ux) / np.bincount(level_of_cell)
     profiles[t] = mean
     error = np.abs(mean - startup_velocity(z, float(t), h, U, nu)).max() / U
+    errors.append(error)
     print(f"{t:>10} {error:22.3e}")
 
 stress = read_function_object(
@@ -66,3 +78,11 @@ fig.tight_layout()
 fig.savefig("couette.png", dpi=110)
 print(f"couette: picture {os.path.abspath('couette.png')}; "
       f"open {os.path.abspath('couette.foam')} in ParaView for the fields")
+
+verdict = Verdict("couette")
+verdict.check("largest profile error/U", max(errors), 5e-3,
+              max(errors) <= 5e-3)
+verdict.check("final moving-wall stress/(nu gammaDot) - 1",
+              abs(ratio[-1] - 1), 1e-3, abs(ratio[-1] - 1) <= 1e-3)
+status = verdict.finish()
+sys.exit(status if args.check else 0)

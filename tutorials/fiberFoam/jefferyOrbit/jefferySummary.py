@@ -1,8 +1,12 @@
 #!/usr/bin/python3
 """Summary of the jefferyOrbit tutorial: the fiber's measured period against
 Jeffery's, and its angle in the flow-gradient plane against theory
-(jefferyOrbit.png)."""
+(jefferyOrbit.png).
 
+--check: exit non-zero unless the period is within 1e-3 of Jeffery's
+(ctest)."""
+
+import argparse
 import os
 import sys
 
@@ -13,6 +17,12 @@ from fiberfoam.foamFields import read_dictionary_scalars  # noqa: E402
 from fiberfoam.jeffery import (  # noqa: E402
     cox_aspect_ratio, flow_gradient_angle, jeffery_angle, jeffery_period,
     measured_period, read_history)
+from fiberfoam.verdict import Verdict  # noqa: E402
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--check", action="store_true",
+                    help="exit non-zero when the tolerance is missed")
+args = parser.parse_args()
 
 params = read_dictionary_scalars("system/caseParameters")
 gamma_dot = params["Uwall"] / params["Lz"]
@@ -47,3 +57,9 @@ fig.savefig("jefferyOrbit.png", dpi=110)
 print(f"jefferyOrbit: picture {os.path.abspath('jefferyOrbit.png')}; in "
       f"ParaView open VTK/fiberCloud/fiberCloud.vtk.series (rods) and "
       f"jefferyOrbit.foam (flow)")
+
+verdict = Verdict("jefferyOrbit")
+verdict.check("period error", abs(period / theory - 1), 1e-3,
+              abs(period / theory - 1) <= 1e-3)
+status = verdict.finish()
+sys.exit(status if args.check else 0)
