@@ -16,9 +16,10 @@ drag implicitly (fiberCloud::SU); these scenes must stay bounded:
 Each: the fiber count is kept, no pair overlaps beyond the roughness, the
 fibers' angular velocity over the second half of the run stays within
 twice the shear rate (Jeffery's largest is below it; the random pack
-starts with pairs inside the roughness, which spin apart first), the fluid within 1.2 times the wall speed, the
-Courant number below 0.2, and the held drag rate K dt exceeds 1 (the
-scene is beyond what the explicit exchange survives).
+starts with pairs inside the roughness, which spin apart first), the
+fluid below the wall speed, the Courant number below 0.2, and the held
+drag rate K dt exceeds 1 (the scene is beyond what the explicit exchange
+survives).
 """
 
 import os
@@ -74,7 +75,7 @@ def scene(name, box, number, steps):
     fluid = np.linalg.norm(U, axis=1).max() / wall_speed
     ok = (len(counts) == steps and counts.min() == counts.max() == number
           and gaps.min() > -ROUGHNESS_OVER_D
-          and late_spin < 2 * shear_rate and fluid < 1.2
+          and late_spin < 2 * shear_rate and fluid < 1
           and courant.max() < 0.2 and stiffness.max() > 1
           and np.all(np.isfinite(spins)))
     print(f"{name}: {len(counts)} steps, {int(counts[-1])} fibers, smallest "

@@ -27,7 +27,7 @@ fibers near half the box side and near the gap. A row is
            a fatal error, a hang (timeout).
 
 Usage: extremes.py [--rows NAME,...] [--keep]. The whole catalogue (about
-two minutes, in the suite) writes extremes.md, the table the README
+a minute, in the suite) writes extremes.md, the table the README
 quotes; --rows runs some rows only.
 """
 
@@ -134,54 +134,56 @@ def reference_scales():
         "crossing": prm["Lz"] / prm["nz"] / prm["Uwall"],
     }
 
+
 def catalogue(scales):
-    """The rows: name, kind, entries; the time step rows scale the
+    """The rows: name and entries; the time step rows scale the
     reference scene's stiff time scales."""
     contact, drag = scales["contact"], scales["drag"]
     field_step, crossing = scales["field"], scales["crossing"]
     return [
-        ("reference", "reference", []),
-        ("one-way", "coupling", [(P, "coupling/type", "oneWay")]),
-        ("l/D 3", "aspect ratio", thin(3)),
-        ("l/D 100", "aspect ratio", thin(100)),
-        ("l/D 200", "aspect ratio", thin(200)),
-        ("rho_p/rho 1e-2", "density", gravity(1e-2)),
-        ("rho_p/rho 1", "density", gravity(1)),
-        ("rho_p/rho 1e3", "density", gravity(1e3)),
-        ("rho_p/rho 1e3 one-way", "density",
+        ("reference", []),
+        ("one-way", [(P, "coupling/type", "oneWay")]),
+        ("l/D 3", thin(3)),
+        ("l/D 100", thin(100)),
+        ("l/D 200", thin(200)),
+        ("rho_p/rho 1e-2", gravity(1e-2)),
+        ("rho_p/rho 1", gravity(1)),
+        ("rho_p/rho 1e3", gravity(1e3)),
+        ("rho_p/rho 1e3 one-way",
          gravity(1e3) + [(P, "coupling/type", "oneWay")]),
-        ("K/K_c 1", "field", field(1)),
-        ("K/K_c 100", "field", field(100)),
-        ("K/K_c 1e4", "field", field(1e4)),
-        ("K/K_c 1e4 contact none", "field", field(1e4) + NO_CONTACT),
-        ("phi 5 %", "volume fraction",
+        ("K/K_c 1", field(1)),
+        ("K/K_c 100", field(100)),
+        ("K/K_c 1e4", field(1e4)),
+        ("K/K_c 1e4 contact none", field(1e4) + NO_CONTACT),
+        ("phi 5 %",
          box(3e-4) + [(P, "initialFibers/number", 172)]),
-        ("phi 10 %", "volume fraction",
+        ("phi 10 %",
          box(3e-4) + [(P, "initialFibers/number", 344)]),
-        ("dt 0.1 x contact", "time step", step(0.1 * contact)),
-        ("dt 100 x contact", "time step", step(100 * contact)),
-        ("dt 0.1 x drag", "time step", step(0.1 * drag)),
-        ("dt 100 x drag", "time step", step(100 * drag)),
-        ("dt 0.1 x field at K/K_c 1e4", "time step",
+        ("dt 0.1 x contact", step(0.1 * contact)),
+        ("dt 100 x contact", step(100 * contact)),
+        ("dt 0.1 x drag", step(0.1 * drag)),
+        ("dt 100 x drag", step(100 * drag)),
+        ("dt 0.1 x field at K/K_c 1e4",
          field(1e4) + NO_CONTACT + step(0.1 * field_step)),
-        ("dt 100 x field at K/K_c 1e4", "time step",
+        ("dt 100 x field at K/K_c 1e4",
          field(1e4) + NO_CONTACT + step(100 * field_step)),
-        ("dt 0.1 x crossing", "time step", step(0.1 * crossing)),
-        ("dt 100 x crossing", "time step", step(100 * crossing)),
-        ("dt 100 x crossing contact none", "time step",
+        ("dt 0.1 x crossing", step(0.1 * crossing)),
+        ("dt 100 x crossing", step(100 * crossing)),
+        ("dt 100 x crossing contact none",
          NO_CONTACT + step(100 * crossing)),
-        ("fiber on a wall 8^3", "wall", ONE_AT_WALL + box(5e-4, cells=8)),
-        ("l 0.45 L", "length",
+        ("fiber on a wall 8^3", ONE_AT_WALL + box(5e-4, cells=8)),
+        ("l 0.45 L",
          [(P, "fibers/length", 2.25e-4), (P, "fibers/diameter", 2.25e-5),
           (P, "initialFibers/number", 8), (P, "contact/roughness", 1.1e-6)]),
-        ("l 0.55 L", "length",
+        ("l 0.55 L",
          [(P, "fibers/length", 2.75e-4), (P, "fibers/diameter", 2.75e-5),
           (P, "initialFibers/number", 4), (P, "contact/roughness", 1.4e-6)]),
-        ("l 0.9 Lz contact none", "length",
+        ("l 0.9 Lz contact none",
          box(1e-3, gap=2.5e-4, cells=8, cells_z=2) + NO_CONTACT
          + [(P, "fibers/length", 2.25e-4), (P, "initialFibers/number", 10),
             ("caseParameters", "Uwall", 2.5e-4)]),
     ]
+
 
 def fatal_message(output):
     """The text of the first fatal error, on one line, or None."""
@@ -197,18 +199,22 @@ def log_values(log, pattern):
     return np.array([float(v) for v in re.findall(pattern, log)])
 
 
+def fluid_speeds(case):
+    """The fluid's largest cell speed at each step (fieldMinMax's max)."""
+    path = os.path.join(case, "postProcessing/fluidSpeed/0/fieldMinMax.dat")
+    rows = [line.split("\t") for line in open(path)
+            if not line.startswith("#")]
+    return np.array([float(r[4]) for r in rows])
+
+
 def invariants(case, log):
     """The invariants' measured values and bounds: (name, value, bound)."""
     prm = read_dictionary_scalars(os.path.join(case, "system/caseParameters"))
     u_wall = prm["Uwall"]
-    dx = min(prm["Lx"] / prm["nx"], prm["Ly"] / prm["ny"],
-             prm["Lz"] / prm["nz"])
     number = r"([-+]?(?:[0-9.]+(?:[eE][-+]?[0-9]+)?|nan|inf))"
     length = float(re.search(r"l, D, l/D\s+" + number, log).group(1))
     diameter = float(re.search(r"l, D, l/D\s+\S+ m, " + number,
                                log).group(1))
-    dt = float(re.search(r"deltaT\s+" + number, open(os.path.join(
-        case, "system/controlDict")).read()).group(1))
     props = open(os.path.join(case, P)).read()
     density = float(re.search(r"density\s+" + number, props).group(1))
     zeta = 2 * np.pi * ETA * length / np.log(length / diameter)
@@ -232,8 +238,7 @@ def invariants(case, log):
     spin = np.sqrt(h["omega_x"]**2 + h["omega_y"]**2 + h["omega_z"]**2)
     counts = set(int(n) for n in re.findall(r"fiberCloud: (\d+) fibers",
                                             log))
-    courant = log_values(log, r"Courant Number mean: \S+ max: " + number)
-    fluid = courant.max() * dx / dt
+    fluid = fluid_speeds(case).max()
     last = time_directories(case)[-1]
     U = read_internal_field(os.path.join(case, last, "U"))
     final = np.sqrt(np.sum(U**2, axis=1)).max() / max(
@@ -341,7 +346,7 @@ def main():
     print("the reference scene's time scales [s]: " + ", ".join(
         f"{k} {v:.3g}" for k, v in scales.items()))
     rows = catalogue(scales)
-    names = [n for n, _, _ in rows]
+    names = [n for n, _ in rows]
     if args.rows:
         chosen = args.rows.split(",")
         unknown = [n for n in chosen if n not in names]
@@ -354,11 +359,10 @@ def main():
     results = []
     print(f"{'row':30} {'outcome':8} {'steps':>5} {'sub':>4} {'s':>6}  "
           "invariants or message")
-    for name, kind, entries in rows:
+    for name, entries in rows:
         if name not in chosen:
             continue
         r = run_row(name, entries, args.keep)
-        r["kind"] = kind
         results.append(r)
         print(f"{name:30} {r['outcome']:8} {r['steps']:5d} "
               f"{r['substeps']:4d} {r['seconds']:6.1f}  {r['detail']}")

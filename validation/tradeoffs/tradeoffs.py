@@ -80,7 +80,7 @@ def cells(n):
 
 
 def knobs(end):
-    """Each knob: its name, the reference's value, and the cheaper values
+    """Each knob: its name, the reference's value, and the other values
     with the entries that set them."""
     return [
         ("time step", "1.25 ms", [(f"{dt * 1e3:g} ms", step(dt, end))
@@ -202,14 +202,16 @@ def row_text(knob, value, e, cost, ref_cost):
             + f" | {max(e.values()):.2g} |")
 
 
-def recommended(rows, target):
-    """For each knob the cheapest value within target (the reference's
-    where none is), and the entries that set them together."""
+def recommended(rows, target, ref_cost):
+    """For each knob the cheapest value within target that saves a tenth
+    of the reference's cost or more (the reference's value where none
+    does: the costs scatter by a few per cent), and the entries that set
+    them together."""
     choice, entries = {}, []
     for knob, ref_value, values in rows:
         within = [(cost, value, ent) for value, ent, err, cost in values
-                  if err <= target]
-        cost, value, ent = min(within, key=lambda x: x[0]) if within else (
+                  if err <= target and cost <= 0.9 * ref_cost]
+        _, value, ent = min(within, key=lambda x: x[0]) if within else (
             None, ref_value, [])
         choice[knob] = value
         entries += ent
@@ -319,7 +321,7 @@ def main():
         lines += ["", "| target | recommended settings | CPU s per s | "
                   "cost ratio | error |", "| --- | --- | --- | --- | --- |"]
         for target in TARGETS:
-            choice, entries = recommended(results, target)
+            choice, entries = recommended(results, target, ref["cost"])
             name = f"recommended {target:g}"
             case = run(name, base + entries, args.reuse)
             m = measures(case)

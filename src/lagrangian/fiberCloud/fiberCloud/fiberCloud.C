@@ -460,7 +460,9 @@ void Foam::fiberCloud::printTermShares
         particleInertia_))
     {
         Info<< ": negligible, particleInertia false would change the"
-            << " motion by about as much";
+            << " motion by about as much"
+            << (contacts ? " (but inertia-free contacts take the viscous"
+                " step limit, which can need more sub-steps)" : "");
     }
     Info<< nl;
     const bool bodyForce = bodyForce_->type() != "none";
@@ -495,11 +497,13 @@ void Foam::fiberCloud::printTermShares
         report("contacts, n l^3 (fibers an orbit sweeps)", shares.contacts,
             contacts)
      && shares.bodyForce < negligible
+     && (!magnetic || shares.touchingPoles < negligible)
     )
     {
-        Info<< ": few encounters and no weight on the walls, contact none"
-            << " (the walls then stop the fibers geometrically) saves the"
-            << " contact search and its sub-steps";
+        Info<< ": few encounters, no weight on the walls and no poles"
+            << " pulling fibers together or onto the walls' images, contact"
+            << " none (the walls then stop the fibers geometrically) saves"
+            << " the contact search and its sub-steps";
     }
     Info<< nl << endl;
     if (!particleInertia_ && shares.inertia > negligible)
@@ -640,16 +644,33 @@ void Foam::fiberCloud::evolveFiber
         solveWithLawsAt(zLaw, {z0, lever, omega});
     }
     const vector axis(toFoam(fiberCore::rotateAxis(z0, omega, dt)));
+    const vector centre(p.position());
+
+    // Without wall contacts, a geometric constraint on both ends: the wall
+    // stops the fiber, which then does not follow the fluid along z, and
+    // the fluid sees the drag of the fiber the wall holds
+    bool heldByWall = false;
+    if (!contact_->walls())
+    {
+        const scalar z = centre.z() + dt*v.z();
+        const scalar clear =
+            box_.heightClearOfWalls(z, axis, p.length(), p.diameter());
+        heldByWall = clear != z;
+        v.z() += (clear - z)/dt;
+    }
 
     // Hydrodynamic reaction on the fluid, and the totals on the fibers
     fiberCore::vector3 Fh, Th;
     hydrodynamics_->forceAndTorque(shape, zLaw, flow, v, omega, Fh, Th);
-    const vector centre(p.position());
+    const fiberCore::tensor3 drag
+    (
+        hydrodynamics_->translationalDrag(shape, zLaw)
+    );
     const scalar heldDrag = max
     (
         fiberCore::largestSymmetricEigenvalue
         (
-            solved.heldDrag(hydrodynamics_->translationalDrag(shape, zLaw))
+            heldByWall ? drag : solved.heldDrag(drag)
         ),
         0
     );
@@ -674,17 +695,7 @@ void Foam::fiberCloud::evolveFiber
     slip += w.norm();
     perpendicularSlip += (w - w.dot(zLaw)*zLaw).norm();
 
-    // Without wall contacts, a geometric constraint on both ends: the wall
-    // stops the fiber
-    vector U(toFoam(v));
-    if (!contact_->walls())
-    {
-        const scalar z = centre.z() + dt*U.z();
-        U.z() += (box_.heightClearOfWalls(z, axis, p.length(), p.diameter())
-          - z)/dt;
-    }
-
-    p.U() = U;
+    p.U() = toFoam(v);
     p.omega() = toFoam(omega);
     p.axis() = axis;
 }
@@ -968,7 +979,14 @@ void Foam::fiberCloud::evolve()
                     << "the cloud needs a step below " << limit << " s, i.e. "
                     << subSteps + left << " sub-steps of the fluid step " << dt
                     << " s, more than maxSubCycles " << maxSubCycles_ << ": "
-                    << tightest.advice << exit(FatalError);
+                    << tightest.advice;
+                if (subStepFraction_ < 1)
+                {
+                    FatalError
+                        << "; or raise subStepFraction " << subStepFraction_
+                        << " towards 1";
+                }
+                FatalError << exit(FatalError);
             }
             dtSub = (dt - done)/left;
             smallest = min(smallest, dtSub);

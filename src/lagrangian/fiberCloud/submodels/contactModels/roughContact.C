@@ -11,6 +11,7 @@ License
 #include "fiberCloud.H"
 #include "eigenConversion.H"
 #include "segmentDistance.H"
+#include "spheroidDrag.H"
 #include "PstreamBuffers.H"
 #include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
@@ -175,6 +176,7 @@ Foam::contactModels::roughContact::roughContact
     touching_(0),
     smallestGap_(GREAT),
     mostContacts_(0),
+    warnedOverlap_(0),
     stepLimit_(GREAT),
     contactsNear_(true)
 {
@@ -328,12 +330,23 @@ void Foam::contactModels::roughContact::update()
     stepLimit_ = GREAT;
     // Contacts within a roughness of the normal law's reach count for the
     // step limit; a lone contact's limit holds where one may form within
-    // the fluid step at the bodies' present speeds
+    // the fluid step at the bodies' present speeds, or at the speed the
+    // body force drives them to (fibers that start at rest and settle)
     const scalar engaged = 2*parameters_.roughness;
     const scalar dt = cloud_.mesh().time().deltaTValue();
+    const fiberCore::vector3 along(0, 0, 1);
+    const scalar settling = cloud_.bodyForceOn(shape_).norm()/along.dot
+    (
+        fiberCore::spheroidDrag(shape_, cloud_.fluidViscosity())
+       .translation(along)*along
+    );
     auto closing = [&](const fiberCore::bodyState& b)
     {
-        return dt*(b.v.norm() + 0.5*(b.length + b.diameter)*b.omega.norm());
+        return dt*
+        (
+            max(b.v.norm(), settling)
+          + 0.5*(b.length + b.diameter)*b.omega.norm()
+        );
     };
     contactsNear_ = false;
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
@@ -497,11 +510,31 @@ Foam::contactAction Foam::contactModels::roughContact::action
 
 void Foam::contactModels::roughContact::report() const
 {
+    const scalar D = cloud_.fiberDiameter();
+    const scalar smallestGap = returnReduce(smallestGap_, minOp<scalar>());
     Info<< "contact: F_c " << parameters_.forceScale << " N, "
         << returnReduce(touching_, sumOp<label>())/2 << " touching pairs,"
-        << " smallest gap/D " << returnReduce(smallestGap_, minOp<scalar>())
-        << " (roughness/D " << parameters_.roughness/cloud_.fiberDiameter()
-        << "), at most " << mostContacts_ << " contacts on a fiber" << endl;
+        << " smallest gap/D " << smallestGap << " (roughness/D "
+        << parameters_.roughness/D << "), at most " << mostContacts_
+        << " contacts on a fiber" << endl;
+
+    // Overlaps beyond the roughness: the contacts carry more than F_c (a
+    // pile's weight, a chain's pull); warned again where they grow by half
+    const scalar overlap = -smallestGap*D;
+    if
+    (
+        overlap > parameters_.roughness
+     && overlap > 1.5*warnedOverlap_
+    )
+    {
+        warnedOverlap_ = overlap;
+        WarningInFunction
+            << "fibers overlap by " << overlap/parameters_.roughness
+            << " roughnesses: their contacts carry more than the force"
+            << " scale F_c = " << parameters_.forceScale << " N; raise"
+            << " forceScaleFactor (or the roughness) to keep them apart"
+            << endl;
+    }
 }
 
 

@@ -119,6 +119,9 @@ class roughContact
         //- The most bodies (fibers and walls) any fiber touches this step
         label mostContacts_;
 
+        //- The largest overlap a warning has named [m]
+        mutable scalar warnedOverlap_;
+
         //- The contacts' step limit this step (fiberCore::contactStepLimit)
         scalar stepLimit_;
 

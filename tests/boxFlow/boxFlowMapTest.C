@@ -1,0 +1,133 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Application
+    boxFlowMapTest
+
+Description
+    Test of boxFlowMap on a case's shear box (serial or -parallel): the
+    cell centres come out in lattice order (i + n_x (j + n_y k) at
+    origin + (i + 1/2, j + 1/2, k + 1/2) h) on every processor; a field
+    goes to the grid and back unchanged, and a node list to the grid and
+    back; the walls' velocities are read off U. Prints each check and
+    exits non-zero on a failure (tests/cases/boxFlowMap.py).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "boxFlowMap.H"
+#include "eigenConversion.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const volVectorField U
+    (
+        IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ),
+        mesh
+    );
+    const shearBox box(mesh);
+    const boxFlowMap map(box);
+    const vorticityPotential::boxGrid& grid = map.grid();
+    label failures = 0;
+    auto check = [&failures](const char* what, const scalar error)
+    {
+        const bool passed = error <= 1e-12;
+        failures += !passed;
+        Info<< "boxFlowMapTest: " << what << ": largest error " << error
+            << (passed ? " PASS" : " FAIL") << endl;
+    };
+
+    // The cell centres in lattice order, the whole lattice on every
+    // processor
+    const vorticityPotential::vectorGrid centres =
+        map.toGrid(mesh.C().primitiveField());
+    scalar error = 0;
+    for (label k = 0; k < box.n()[2]; ++k)
+    {
+        for (label j = 0; j < box.n()[1]; ++j)
+        {
+            for (label i = 0; i < box.n()[0]; ++i)
+            {
+                const label c = grid.index(i, j, k);
+                const Eigen::Vector3d expected
+                (
+                    toEigen(box.origin())
+                  + grid.h().cwiseProduct(Eigen::Vector3d(i, j, k)
+                  + Eigen::Vector3d::Constant(0.5))
+                );
+                for (direction d = 0; d < 3; ++d)
+                {
+                    error = max(error, mag(centres[d][c] - expected(d)));
+                }
+            }
+        }
+    }
+    check("cell centres in lattice order", error/box.L().x());
+
+    // A field to the grid and back
+    volVectorField f("f", U);
+    forAll(f, celli)
+    {
+        const vector& x = mesh.C()[celli];
+        f[celli] =
+            vector(Foam::sin(1e3*x.x()), Foam::cos(2e3*x.y()), x.z()*x.x());
+    }
+    const vectorField original(f.primitiveField());
+    f.primitiveFieldRef() = Zero;
+    map.toField(map.toGrid(original), f);
+    check
+    (
+        "a field to the grid and back",
+        returnReduce(max(mag(f.primitiveField() - original)), maxOp<scalar>())
+    );
+
+    // A node list to the grid and back
+    vectorField nodes(grid.nNodes());
+    forAll(nodes, i)
+    {
+        nodes[i] = vector(i, -2.0*i, 0.5*i);
+    }
+    check
+    (
+        "a node list to the grid and back",
+        max(mag(boxFlowMap::toList(map.nodesFromList(nodes, "nodes"))
+      - nodes))
+    );
+
+    // The walls' velocities: the case's top patch moves, the bottom is still
+    const vector top
+    (
+        gMax(U.boundaryField()[mesh.boundaryMesh().findPatchID("top")])
+    );
+    check
+    (
+        "the walls' velocities",
+        max
+        (
+            (map.wallVelocity(U, 1) - Eigen::Vector2d(top.x(), top.y()))
+           .norm(),
+            map.wallVelocity(U, 0).norm()
+        )/mag(top)
+    );
+
+    if (failures)
+    {
+        FatalErrorInFunction
+            << failures << " boxFlowMap checks failed" << exit(FatalError);
+    }
+    Info<< "End" << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,37 @@
+#!/usr/bin/python3
+"""Test: boxFlowMap, the map between a case's cells and the
+vorticity-vector-potential grid, on tests/cases/fiberBox's mesh, serially
+and on two processes (boxFlowMapTest: the cell centres in lattice order on
+every processor, a field to the grid and back, a node list to the grid and
+back, the walls' velocities read off U)."""
+
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.cases import make_case, run_parallel, run_solver  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def passed(case, log):
+    text = open(os.path.join(case, log)).read()
+    checks = [line for line in text.splitlines()
+              if line.startswith("boxFlowMapTest:")]
+    print("\n".join(checks))
+    return len(checks) == 4 and all(c.endswith("PASS") for c in checks)
+
+
+def main():
+    case = make_case(os.path.join(HERE, "fiberBox"),
+                     os.path.join(HERE, "runs", "boxFlowMap"))
+    run_solver(case, "boxFlowMapTest")
+    ok = passed(case, "log.boxFlowMapTest")
+    run_parallel(case, 2, "boxFlowMapTest")
+    ok = passed(case, "log.boxFlowMapTest") and ok
+    print(f"boxFlowMap serial and on 2 processes: {'PASS' if ok else 'FAIL'}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
