@@ -23,8 +23,9 @@ errors against the reference:
 and the cost: CPU seconds per simulated second (two runs share the two
 cores), and its ratio to the reference's. The error of a row is its
 largest. For each target (1, 5, 20 %) the recommended setting of each knob
-is its cheapest value within the target; the script runs the recommended
-settings together and reports their error and cost.
+is its cheapest value within the target that saves a tenth of the cost or
+more; the script runs the recommended settings together and checks that
+their error is within the target.
 
 Writes tradeoffs.md (the tables the README quotes) and tradeoffs.png
 (cost against error, every knob). Usage: tradeoffs.py [--short] [--keep]
@@ -218,7 +219,7 @@ def recommended(rows, target, ref_cost):
     return choice, entries
 
 
-def plot(results, ref_cost, path):
+def plot(results, combined, ref_cost, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -232,6 +233,10 @@ def plot(results, ref_cost, path):
         for (value, _, _, _), x, y in zip(values, err, cost):
             ax.annotate(value, (x, y), fontsize=6, xytext=(3, 2),
                         textcoords="offset points")
+    for target, err, cost in combined:
+        ax.plot(max(err, 1e-4), cost / ref_cost, "k*", ms=14, mfc="none")
+        ax.annotate(f"recommended for {target:g}", (err, cost / ref_cost),
+                    fontsize=7, xytext=(5, -9), textcoords="offset points")
     for t in TARGETS:
         ax.axvline(t, color="grey", lw=0.6, ls="--")
     ax.set_xscale("log")
@@ -318,23 +323,28 @@ def main():
                       "reference's", fraction[3] / ref["cost"], 1,
                       fraction[3] < ref["cost"])
     else:
-        lines += ["", "| target | recommended settings | CPU s per s | "
-                  "cost ratio | error |", "| --- | --- | --- | --- | --- |"]
+        lines += ["", "| target | recommended settings (the rest as the "
+                  "reference) | CPU s per s | cost ratio | error |",
+                  "| --- | --- | --- | --- | --- |"]
+        combined = []
         for target in TARGETS:
             choice, entries = recommended(results, target, ref["cost"])
             name = f"recommended {target:g}"
             case = run(name, base + entries, args.reuse)
             m = measures(case)
             err = max(errors(m, ref, horizon).values())
-            text = ", ".join(f"{k} {v}" for k, v in choice.items())
+            text = ", ".join(f"{k} {v}" for (k, ref_value, _), v in zip(
+                results, choice.values()) if v != ref_value)
             lines.append(f"| {target:g} | {text} | {m['cost']:.0f} | "
                          f"{m['cost'] / ref['cost']:.2f} | {err:.2g} |")
             print(lines[-1])
+            combined.append((target, err, m["cost"]))
             verdict.check(f"the {target:g} settings' error over the target",
-                          err / target, 2, err <= 2 * target)
+                          err / target, 1, err <= target)
         with open(os.path.join(HERE, "tradeoffs.md"), "w") as f:
             f.write("\n".join(lines) + "\n")
-        plot(results, ref["cost"], os.path.join(HERE, "tradeoffs.png"))
+        plot(results, combined, ref["cost"],
+             os.path.join(HERE, "tradeoffs.png"))
     if not args.keep:
         shutil.rmtree(RUNS, ignore_errors=True)
     return verdict.finish()
