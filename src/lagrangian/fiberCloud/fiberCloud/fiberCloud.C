@@ -41,8 +41,10 @@ namespace
 // Ranges the validation cases cover; outside them the start-up warns
 const Foam::scalar maxValidatedReynolds = 0.1;
 const Foam::scalar maxValidatedStokes = 1e-3;
-const Foam::scalar maxValidatedLengthOverCell = 1;
-// With the stresslet to the fluid: a Jeffery period within 1 % up to 0.8
+// Two-way, a pulled fiber's drag is low by about 9 % per unit of l/dx, 5 %
+// at 0.5 (validation/pulledFiber); with the stresslet to the fluid, a
+// Jeffery period within 1 % up to 0.8 (validation/jefferyOrbit)
+const Foam::scalar maxLengthOverCellForDrag = 0.5;
 const Foam::scalar maxValidatedLengthOverCellStresslet = 0.8;
 const Foam::scalar maxValidatedVolumeFraction = 0.01;
 const Foam::scalar maxValidatedNumberDensity = 1;
@@ -396,15 +398,19 @@ void Foam::fiberCloud::printScene() const
     warnAbove("Stokes number", St, maxValidatedStokes);
     if (coupling_->type() != "oneWay")
     {
+        if (length_/cell > maxLengthOverCellForDrag)
+        {
+            WarningInFunction
+                << "l/dx = " << length_/cell << " exceeds "
+                << maxLengthOverCellForDrag << ": two-way coupled, a fiber"
+                << " samples its own disturbance and its drag is low by"
+                << " about 9 % per unit of l/dx (validation/pulledFiber);"
+                << " fewer cells (lower nx, ny, nz) lower it" << endl;
+        }
         if (coupling_->takesStresslet())
         {
             warnAbove("l/dx (two-way coupled with the stresslet)",
                 length_/cell, maxValidatedLengthOverCellStresslet);
-        }
-        else
-        {
-            warnAbove("l/dx (two-way coupled)", length_/cell,
-                maxValidatedLengthOverCell);
         }
         if (particleInertia_)
         {
