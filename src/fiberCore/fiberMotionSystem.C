@@ -125,6 +125,98 @@ void fiberCore::fiberMotionSystem::solve(vector3& v, vector3& omega) const
 }
 
 
+bool fiberCore::fiberMotionSystem::solveWithStops
+(
+    const std::vector<pointStop>& stops,
+    vector3& v,
+    vector3& omega
+) const
+{
+    // A unit normal force at stop k is the generalised force g_k = (n, r x n)
+    // and its power over (v, omega) the stop's normal speed g_k . x
+    const int m = int(stops.size());
+    Eigen::Matrix<double, 6, Eigen::Dynamic> G(6, m);
+    Eigen::VectorXd least(m);
+    for (int k = 0; k < m; ++k)
+    {
+        G.col(k).head<3>() = stops[k].normal;
+        G.col(k).tail<3>() = stops[k].lever.cross(stops[k].normal);
+        least(k) = stops[k].leastSpeed;
+    }
+    const Eigen::Matrix<double, 6, 1> free = solveFor(b_);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> mobility = solveFor(G);
+
+    // Active set: the stops the free motion would pass; drop a stop whose
+    // force would pull, add one the others' forces push through
+    std::vector<bool> active(m);
+    for (int k = 0; k < m; ++k)
+    {
+        active[k] = G.col(k).dot(free) < least(k);
+    }
+    Eigen::Matrix<double, 6, 1> x = free;
+    bool acting = false;
+    for (int pass = 0; pass <= 2*m; ++pass)
+    {
+        std::vector<int> on;
+        for (int k = 0; k < m; ++k)
+        {
+            if (active[k])
+            {
+                on.push_back(k);
+            }
+        }
+        const int a = int(on.size());
+        Eigen::MatrixXd S(a, a);
+        Eigen::VectorXd rhs(a);
+        for (int i = 0; i < a; ++i)
+        {
+            for (int j = 0; j < a; ++j)
+            {
+                S(i, j) = G.col(on[i]).dot(mobility.col(on[j]));
+            }
+            rhs(i) = least(on[i]) - G.col(on[i]).dot(free);
+        }
+        const Eigen::VectorXd f =
+            a ? Eigen::VectorXd(S.fullPivLu().solve(rhs)) : Eigen::VectorXd();
+        int pulling = -1;
+        for (int i = 0; i < a; ++i)
+        {
+            if (f(i) < 0 && (pulling < 0 || f(i) < f(pulling)))
+            {
+                pulling = i;
+            }
+        }
+        if (pulling >= 0)
+        {
+            active[on[pulling]] = false;
+            continue;
+        }
+        x = free;
+        for (int i = 0; i < a; ++i)
+        {
+            x += f(i)*mobility.col(on[i]);
+        }
+        acting = a > 0;
+        bool added = false;
+        for (int k = 0; k < m; ++k)
+        {
+            if (!active[k] && G.col(k).dot(x) < least(k) - 1e-12*std::abs(
+                least(k)))
+            {
+                active[k] = added = true;
+            }
+        }
+        if (!added)
+        {
+            break;
+        }
+    }
+    v = x.head<3>();
+    omega = x.tail<3>();
+    return acting;
+}
+
+
 fiberCore::tensor3 fiberCore::fiberMotionSystem::heldDrag
 (
     const tensor3& drag

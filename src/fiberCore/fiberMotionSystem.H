@@ -32,6 +32,8 @@ SourceFiles
 
 #include "fiberShape.H"
 
+#include <vector>
+
 namespace fiberCore
 {
 
@@ -49,6 +51,17 @@ struct axisLinearisation
 
 //- The matrix [a]x with [a]x b = a x b
 tensor3 crossMatrix(const vector3& a);
+
+
+//- A point of the fiber (lever from its centre) whose speed along the
+//  normal must be at least leastSpeed: a wall that stops it, and can push
+//  but not pull
+struct pointStop
+{
+    vector3 lever;
+    vector3 normal;
+    double leastSpeed;
+};
 
 
 class fiberMotionSystem
@@ -113,6 +126,16 @@ public:
         //- Solve for (v, omega); throws std::runtime_error if singular
         //  (no inertia and no resistance)
         void solve(vector3& v, vector3& omega) const;
+
+        //- Solve with normal forces f_k >= 0 at the stops where they are
+        //  needed to keep each stop's speed (complementarity, by active
+        //  sets); returns whether any force acts
+        bool solveWithStops
+        (
+            const std::vector<pointStop>& stops,
+            vector3& v,
+            vector3& omega
+        ) const;
 
         //- The part of a drag law F = drag (u - v) that the fiber does not
         //  follow: dF/du = drag (I - dv/du) with the fiber's response dv/du

@@ -72,7 +72,11 @@ int main(int argc, char *argv[])
             }
         }
     }
-    check("cell centres in lattice order", error/box.L().x());
+    check
+    (
+        "cell centres in lattice order",
+        returnReduce(error, maxOp<scalar>())/box.L().x()
+    );
 
     // A field to the grid and back
     volVectorField f("f", U);
@@ -100,8 +104,12 @@ int main(int argc, char *argv[])
     check
     (
         "a node list to the grid and back",
-        max(mag(boxFlowMap::toList(map.nodesFromList(nodes, "nodes"))
-      - nodes))
+        returnReduce
+        (
+            max(mag(boxFlowMap::toList(map.nodesFromList(nodes, "nodes"))
+          - nodes)),
+            maxOp<scalar>()
+        )
     );
 
     // The walls' velocities: the case's top patch moves, the bottom is still

@@ -364,3 +364,63 @@ TEST(fiberMotion, heldDragLimits)
         EXPECT_LT((dF - K.col(k)).norm(), 1e-6*R.norm());
     }
 }
+
+// A wall that stops a fiber's ends: the stops push only where the free
+// motion would pass them, and then hold exactly their least speed
+TEST(fiberMotion, wallStopsPushButNeverPull)
+{
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const spheroidDrag drag(shape, eta);
+    localFlow still;
+    still.u.setZero();
+    still.E.setZero();
+    still.Omega.setZero();
+    const vector3 up(0, 0, 1);
+    auto settling = [&](const vector3& z, const vector3& weight)
+    {
+        fiberMotionSystem system;
+        drag.addTo(system, z, still);
+        system.addForce(weight);
+        return system;
+    };
+    auto endStops = [&](const vector3& z)
+    {
+        return std::vector<pointStop>
+        {
+            {-0.5*shape.length()*z, up, 0}, {0.5*shape.length()*z, up, 0}
+        };
+    };
+    auto endSpeed = [](const pointStop& s, const vector3& v, const vector3& w)
+    {
+        return s.normal.dot(v + w.cross(s.lever));
+    };
+
+    // Flat on the wall under its weight: both ends held, at rest
+    const vector3 flat(1, 0, 0);
+    vector3 v, omega;
+    EXPECT_TRUE
+    (
+        settling(flat, -1e-7*up).solveWithStops(endStops(flat), v, omega)
+    );
+    EXPECT_LT(v.norm(), 1e-15);
+    EXPECT_LT(omega.norm(), 1e-12);
+
+    // Tilted, one end on the wall: that end is held, the fiber pivots on
+    // it and the other end comes down
+    const vector3 tilted(vector3(1, 0, 0.3).normalized());
+    const std::vector<pointStop> stops
+    {
+        {-0.5*shape.length()*tilted, up, 0}
+    };
+    EXPECT_TRUE(settling(tilted, -1e-7*up).solveWithStops(stops, v, omega));
+    EXPECT_NEAR(endSpeed(stops[0], v, omega), 0, 1e-15);
+    EXPECT_LT(endSpeed({0.5*shape.length()*tilted, up, 0}, v, omega), 0);
+
+    // Pulled off the wall: no stop acts, the motion is the free one
+    vector3 vFree, omegaFree;
+    const fiberMotionSystem lifted(settling(flat, 1e-7*up));
+    lifted.solve(vFree, omegaFree);
+    EXPECT_FALSE(lifted.solveWithStops(endStops(flat), v, omega));
+    EXPECT_EQ(v, vFree);
+    EXPECT_EQ(omega, omegaFree);
+}

@@ -254,7 +254,8 @@ def plot(results, combined, ref_cost, path):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--short", action="store_true",
-                        help="the suite's version: the time step over 0.1 s")
+                        help="the suite's version: the time step and the "
+                        "sub-step fraction over 0.1 s")
     parser.add_argument("--keep", action="store_true",
                         help="keep the runs")
     parser.add_argument("--reuse", action="store_true",

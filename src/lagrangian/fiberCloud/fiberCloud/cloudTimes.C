@@ -19,6 +19,13 @@ const char* const componentNames[] =
     "magnetic", "contacts", "fiber solves", "tracking", "coupling and output"
 };
 
+static_assert
+(
+    sizeof(componentNames)/sizeof(componentNames[0])
+ == Foam::cloudTimes::nComponents,
+    "a name for each component"
+);
+
 } // End anonymous namespace
 
 

@@ -512,6 +512,15 @@ void Foam::fiberCloud::printTermShares
             << " the contact search and its sub-steps";
     }
     Info<< nl << endl;
+    if (!contacts && shares.bodyForce > negligible)
+    {
+        WarningInFunction
+            << "body force/drag " << shares.bodyForce << " with contact"
+            << " none: the fibers come to rest on a wall, which stops them"
+            << " geometrically (no friction, no lubrication, and the wall's"
+            << " stress does not see their load); set contact type"
+            << " roughContact" << endl;
+    }
     if (!particleInertia_ && shares.inertia > negligible)
     {
         WarningInFunction
@@ -649,19 +658,40 @@ void Foam::fiberCloud::evolveFiber
         zLaw = fiberCore::rotateAxis(z0, omega, 0.5*dt);
         solveWithLawsAt(zLaw, {z0, lever, omega});
     }
-    const vector axis(toFoam(fiberCore::rotateAxis(z0, omega, dt)));
     const vector centre(p.position());
 
-    // Without wall contacts, a geometric constraint on both ends: the wall
-    // stops the fiber, which then does not follow the fluid along z, and
-    // the fluid sees the drag of the fiber the wall holds
+    // Without wall contacts the walls stop the fibers' ends: a normal force
+    // at each end that would pass a wall within the step, with its torque,
+    // solved with the fiber (the wall pushes, never pulls); then the centre
+    // is held clear of the walls exactly. A fiber a wall holds does not
+    // follow the fluid, which sees the drag of the held fiber
     bool heldByWall = false;
+    if (!contact_->walls())
+    {
+        std::vector<fiberCore::pointStop> stops;
+        for (const scalar end : {-0.5, 0.5})
+        {
+            const fiberCore::vector3 lever(end*p.length()*z0);
+            const scalar height = centre.z() + lever.z();
+            const scalar r = 0.5*p.diameter();
+            stops.push_back
+            (
+                {lever, {0, 0, 1}, -(height - r - box_.zMin())/dt}
+            );
+            stops.push_back
+            (
+                {lever, {0, 0, -1}, -(box_.zMax() - height - r)/dt}
+            );
+        }
+        heldByWall = solved.solveWithStops(stops, v, omega);
+    }
+    const vector axis(toFoam(fiberCore::rotateAxis(z0, omega, dt)));
     if (!contact_->walls())
     {
         const scalar z = centre.z() + dt*v.z();
         const scalar clear =
             box_.heightClearOfWalls(z, axis, p.length(), p.diameter());
-        heldByWall = clear != z;
+        heldByWall = heldByWall || clear != z;
         v.z() += (clear - z)/dt;
     }
 
