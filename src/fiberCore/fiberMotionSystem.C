@@ -144,15 +144,24 @@ bool fiberCore::fiberMotionSystem::solveWithStops
         least(k) = stops[k].leastSpeed;
     }
     const Eigen::Matrix<double, 6, 1> free = solveFor(b_);
-    const Eigen::Matrix<double, 6, Eigen::Dynamic> mobility = solveFor(G);
 
-    // Active set: the stops the free motion would pass; drop a stop whose
-    // force would pull, add one the others' forces push through
+    // Active set: the stops the free motion would pass (none: the free
+    // motion, without the stops' mobility); drop a stop whose force would
+    // pull, add one the others' forces push through
     std::vector<bool> active(m);
+    bool passed = false;
     for (int k = 0; k < m; ++k)
     {
         active[k] = G.col(k).dot(free) < least(k);
+        passed = passed || active[k];
     }
+    if (!passed)
+    {
+        v = free.head<3>();
+        omega = free.tail<3>();
+        return false;
+    }
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> mobility = solveFor(G);
     Eigen::Matrix<double, 6, 1> x = free;
     bool acting = false;
     for (int pass = 0; pass <= 2*m; ++pass)
