@@ -135,6 +135,27 @@ fiberCore::vector3 fiberCore::frictionForce
 }
 
 
+double fiberCore::frictionRatio
+(
+    const std::vector<contactRecord>& records,
+    const double mu,
+    const vector3& v,
+    const vector3& omega
+)
+{
+    double ratio = 0;
+    for (const contactRecord& r : records)
+    {
+        const double limit = mu*r.normalForce.norm();
+        if (r.frictionResistance > 0 && limit > 0)
+        {
+            ratio = std::max(ratio, frictionForce(r, v, omega).norm()/limit);
+        }
+    }
+    return ratio;
+}
+
+
 fiberCore::vector3 fiberCore::contactForce
 (
     const contactRecord& record,

@@ -110,6 +110,17 @@ vector3 frictionForce
 );
 
 
+//- Largest friction force over its Coulomb limit mu |F_n| among the
+//  records, at fiber i's velocities v, omega (0 without friction)
+double frictionRatio
+(
+    const std::vector<contactRecord>& records,
+    double mu,
+    const vector3& v,
+    const vector3& omega
+);
+
+
 //- The whole contact force (normal, friction, lubrication) on fiber i
 //  for its velocities v, omega
 vector3 contactForce

@@ -106,29 +106,6 @@ double fiberCore::magneticCharges::pairStiffness
 }
 
 
-void fiberCore::magneticCharges::addForceAndTorque
-(
-    const std::array<magneticPole, 2>& p,
-    const Eigen::Vector3d& c,
-    const std::vector<magneticPole>& sources,
-    const double radius,
-    Eigen::Vector3d& F,
-    Eigen::Vector3d& T
-)
-{
-    for (const magneticPole& a : p)
-    {
-        Eigen::Vector3d Fa = Eigen::Vector3d::Zero();
-        for (const magneticPole& b : sources)
-        {
-            Fa += coulomb(a, b, radius);
-        }
-        F += Fa;
-        T += (a.position - c).cross(Fa);
-    }
-}
-
-
 void fiberCore::magneticCharges::addWallImages
 (
     const magneticPole& p,

@@ -111,18 +111,6 @@ struct magneticCharges
         double radius
     );
 
-    //- Add to F and T (about c) of a fiber with poles p, centre c, the
-    //  action of the source charges (balls of the given radius)
-    static void addForceAndTorque
-    (
-        const std::array<magneticPole, 2>& p,
-        const Eigen::Vector3d& c,
-        const std::vector<magneticPole>& sources,
-        double radius,
-        Eigen::Vector3d& F,
-        Eigen::Vector3d& T
-    );
-
     //- The wall images of a pole between z = zMin and zMax, up to 2k + 1
     //  reflections for k = reflections
     static void addWallImages

@@ -2,6 +2,7 @@
 // lubrication asymptotes, and collisions that stay within the roughness
 
 #include "fiberContact.H"
+#include "fiberStep.H"
 #include "spheroidDrag.H"
 #include "spheroidStresslet.H"
 
@@ -34,6 +35,87 @@ bodyState fiber(const vector3& c, const vector3& z)
     {
         c, z.normalized(), vector3::Zero(), vector3::Zero(), 1e-4, 1e-5
     };
+}
+
+// A fiber's laws in still fluid: its spheroid drag, an explicit force,
+// and its contacts with partners (their states of the step before), each
+// along its normal of the step before
+struct stillFluidLaws
+:
+    public fiberLaws
+{
+    const spheroidDrag& drag;
+    const bodyState& self;
+    vector3 F;
+    contactParameters p;
+    std::vector<std::pair<const bodyState*, vector3>> partners;
+    mutable std::vector<contactRecord> records;
+
+    stillFluidLaws
+    (
+        const spheroidDrag& d,
+        const bodyState& i,
+        const vector3& f,
+        const contactParameters& c
+    )
+    :
+        drag(d), self(i), F(f), p(c)
+    {}
+
+    void addTo
+    (
+        fiberMotionSystem& system,
+        const vector3& zLaw,
+        const axisLinearisation&,
+        double frictionScale
+    ) const override
+    {
+        const localFlow still
+        {
+            vector3::Zero(), vector3::Zero(), tensor3::Zero()
+        };
+        drag.addTo(system, zLaw, still);
+        system.addForce(F);
+        contactParameters scaled(p);
+        scaled.frictionScale = frictionScale;
+        records.clear();
+        for (const auto& partner : partners)
+        {
+            records.push_back
+            (
+                addFiberContact
+                (
+                    system, self, *partner.first, partner.second, scaled
+                )
+            );
+        }
+    }
+
+    double frictionRatio(const vector3& v, const vector3& omega) const
+        override
+    {
+        return fiberCore::frictionRatio(records, p.friction, v, omega);
+    }
+};
+
+// The fiber's state after the cloud's step (fiberStep, midpoint)
+bodyState stepped
+(
+    const bodyState& f,
+    const stillFluidLaws& laws,
+    const bool inertia,
+    const double dt
+)
+{
+    const fiberShape shape(f.length, f.diameter, 7800);
+    const fiberStepResult r = fiberStep(orientationScheme::midpoint, inertia)
+       .take(shape, {f.centre, f.axis, f.v, f.omega}, laws, dt);
+    bodyState next(f);
+    next.centre += dt*r.v;
+    next.axis = r.axis;
+    next.v = r.v;
+    next.omega = r.omega;
+    return next;
 }
 
 } // End anonymous namespace
@@ -285,22 +367,18 @@ double collide
     vector3 lastNormal[2] = {vector3(0, 0, 1), vector3(0, 0, -1)};
     for (int step = 0; step < steps; ++step)
     {
-        bodyState next[2] = {f[0], f[1]};
+        bodyState next[2];
         for (int k = 0; k < 2; ++k)
         {
-            fiberMotionSystem system;
-            system.addInertia(shape, f[k].axis, f[k].v, f[k].omega, dt);
-            drag.addTo(system, f[k].axis, still);
-            system.addForce(vector3(0, 0, k == 0 ? push : -push));
-            const contactRecord r = addFiberContact
+            stillFluidLaws laws
             (
-                system, f[k], f[1 - k], lastNormal[k], parameters(Fc)
+                drag, f[k], vector3(0, 0, k == 0 ? push : -push),
+                parameters(Fc)
             );
-            lastNormal[k] = r.normal;
-            minGap = std::min(minGap, r.gap);
-            system.solve(next[k].v, next[k].omega);
-            next[k].centre += dt*next[k].v;
-            next[k].axis = rotateAxis(f[k].axis, next[k].omega, dt);
+            laws.partners.push_back({&f[1 - k], lastNormal[k]});
+            next[k] = stepped(f[k], laws, true, dt);
+            lastNormal[k] = laws.records[0].normal;
+            minGap = std::min(minGap, laws.records[0].gap);
         }
         f[0] = next[0];
         f[1] = next[1];
@@ -384,23 +462,21 @@ double chainSpeed(const int n, const double dt, const int steps)
         std::vector<bodyState> next(f);
         for (int k = 0; k < n; ++k)
         {
-            fiberMotionSystem system;
-            drag.addTo(system, f[k].axis, still);
-            system.addForce
+            stillFluidLaws laws
             (
-                vector3((k == 0) - (k == n - 1), 0, 0)*0.5*Fc
+                drag, f[k], vector3((k == 0) - (k == n - 1), 0, 0)*0.5*Fc, p
             );
             for (const int m : {k - 1, k + 1})
             {
                 if (m >= 0 && m < n)
                 {
-                    const vector3 normal(m > k ? 1 : -1, 0, 0);
-                    addFiberContact(system, f[k], f[m], normal, p);
+                    laws.partners.push_back
+                    (
+                        {&f[m], vector3(m > k ? 1 : -1, 0, 0)}
+                    );
                 }
             }
-            system.solve(next[k].v, next[k].omega);
-            next[k].centre += dt*next[k].v;
-            next[k].axis = rotateAxis(f[k].axis, next[k].omega, dt);
+            next[k] = stepped(f[k], laws, false, dt);
         }
         f = next;
         if (4*step >= 3*steps)

@@ -2,6 +2,7 @@
 // rotation; Jeffery orbits, settling velocities and conservation laws
 
 #include "spheroidDrag.H"
+#include "fiberStep.H"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +30,48 @@ localFlow simpleShear()
     return flow;
 }
 
-// Time-integrates one fiber in a uniform linear flow
+// The laws of a fiber in a uniform linear flow: its spheroid drag (if
+// any), an explicit force, and a friction-like resistance F = -s k v
+// whose Coulomb limit is limit (k = 0: none), s the step's friction scale
+struct testLaws
+:
+    public fiberLaws
+{
+    const spheroidDrag* drag = nullptr;
+    localFlow flow = simpleShear();
+    vector3 F = vector3::Zero();
+    double k = 0;
+    double limit = 0;
+    mutable double scale = 1;
+
+    void addTo
+    (
+        fiberMotionSystem& system,
+        const vector3& zLaw,
+        const axisLinearisation&,
+        double frictionScale
+    ) const override
+    {
+        if (drag)
+        {
+            drag->addTo(system, zLaw, flow);
+        }
+        system.addForce(F);
+        scale = frictionScale;
+        system.addLinearForce
+        (
+            scale*k*tensor3::Identity(), tensor3::Zero(), vector3::Zero()
+        );
+    }
+
+    double frictionRatio(const vector3& v, const vector3&) const override
+    {
+        return k > 0 ? scale*k*v.norm()/limit : 0;
+    }
+};
+
+// One fiber's state in a uniform linear flow, stepped by the step the
+// cloud takes (fiberStep, with particle inertia)
 struct fiberIntegrator
 {
     fiberShape shape;
@@ -47,31 +89,27 @@ struct fiberIntegrator
         omega(vector3::Zero())
     {}
 
-    //- Euler: drag at the old axis. Midpoint: solved again with the drag
-    //  at the axis half a step on (as fiberCloud's orientationScheme)
+    //- The orientationScheme: Euler, or midpoint
     bool midpoint = false;
-
-    void solve(const vector3& zDrag, const double dt, const vector3& F)
-    {
-        fiberMotionSystem system;
-        system.addInertia(shape, z, v, omega, dt);
-        drag.addTo(system, zDrag, flow);
-        system.addForce(F);
-        system.solve(v, omega);
-    }
 
     void step(const double dt, const vector3& F = vector3::Zero())
     {
-        const vector3 v0 = v, omega0 = omega;
-        solve(z, dt, F);
-        if (midpoint)
-        {
-            const vector3 zHalf = rotateAxis(z, omega, 0.5*dt);
-            v = v0;
-            omega = omega0;
-            solve(zHalf, dt, F);
-        }
-        z = rotateAxis(z, omega, dt);
+        const fiberStep stepper
+        (
+            midpoint ? orientationScheme::midpoint : orientationScheme::Euler,
+            true
+        );
+        testLaws laws;
+        laws.drag = &drag;
+        laws.flow = flow;
+        laws.F = F;
+        const fiberStepResult r = stepper.take
+        (
+            shape, {vector3::Zero(), z, v, omega}, laws, dt
+        );
+        v = r.v;
+        omega = r.omega;
+        z = r.axis;
     }
 };
 
@@ -259,12 +297,16 @@ TEST(fiberMotion, freeRotationConservesAngularMomentum)
         vector3 v = vector3::Zero();
         vector3 omega(5, 0, 1);
         const vector3 L0 = shape.inertia(z)*omega;
+        const fiberStep stepper(orientationScheme::Euler, true);
         for (int i = 0; i < int(std::round(1/dt)); ++i)
         {
-            fiberMotionSystem system;
-            system.addInertia(shape, z, v, omega, dt);
-            system.solve(v, omega);
-            z = rotateAxis(z, omega, dt);
+            const fiberStepResult r = stepper.take
+            (
+                shape, {vector3::Zero(), z, v, omega}, testLaws(), dt
+            );
+            v = r.v;
+            omega = r.omega;
+            z = r.axis;
         }
         errors.push_back((shape.inertia(z)*omega - L0).norm()/L0.norm());
     }
@@ -423,4 +465,72 @@ TEST(fiberMotion, wallStopsPushButNeverPull)
     EXPECT_FALSE(lifted.solveWithStops(endStops(flat), v, omega));
     EXPECT_EQ(v, vFree);
     EXPECT_EQ(omega, omegaFree);
+}
+
+// Friction beyond its Coulomb limit is scaled down to the limit: with a
+// resistance s k against a force F on a fiber with inertia from rest,
+// v(s) = F/(m/dt + s k), and s k v = limit at limit = s k F/(m/dt + s k);
+// the scale is found to 1e-6
+TEST(fiberStep, frictionScaledToItsLimit)
+{
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const double dt = 1e-4, F = 1e-8, k = 1e-6, s = 0.3;
+    const double md = shape.mass()/dt;
+    testLaws laws;
+    laws.F = vector3(F, 0, 0);
+    laws.k = k;
+    laws.limit = s*k*F/(md + s*k);
+    const fiberStep stepper(orientationScheme::midpoint, true);
+    const vector3 zero(vector3::Zero());
+    const fiberStepResult r =
+        stepper.take(shape, {zero, vector3(0, 0, 1), zero, zero}, laws, dt);
+    EXPECT_LE(r.frictionRatio, 1);
+    EXPECT_NEAR(r.frictionRatio, 1, 1e-5);
+    EXPECT_NEAR(r.v(0)/(F/(md + s*k)), 1, 1e-5);
+
+    // Within the limit it is left whole
+    laws.limit = 10*F;
+    const fiberStepResult whole =
+        stepper.take(shape, {zero, vector3(0, 0, 1), zero, zero}, laws, dt);
+    EXPECT_NEAR(whole.v(0)/(F/(md + k)), 1, 1e-12);
+    EXPECT_LT(whole.frictionRatio, 1);
+}
+
+// Without contacts the walls stop a fiber's ends: a heavy fiber settling
+// at an angle comes to lie flat on the bottom wall, its centre D/2 above
+// it, held (its whole drag held), and one rising from the wall is free
+TEST(fiberStep, wallsStopTheEndsAndHoldTheCentreClear)
+{
+    const fiberShape shape(1e-4, 1e-5, 7800);
+    const spheroidDrag drag(shape, eta);
+    testLaws laws;
+    laws.drag = &drag;
+    laws.flow.Omega.setZero();
+    laws.flow.E.setZero();
+    laws.F = vector3(0, 0, -100*shape.mass()*9.81);
+    const stoppingWalls walls{0, 4e-4};
+    const fiberStep stepper(orientationScheme::midpoint, true);
+    fiberState s{vector3(0, 0, 1e-4), vector3(1, 0, 1).normalized(),
+        vector3::Zero(), vector3::Zero()};
+    fiberStepResult r;
+    for (int i = 0; i < 4000; ++i)
+    {
+        r = stepper.take(shape, s, laws, 1e-4, &walls);
+        s = {s.centre + 1e-4*r.v, r.axis, r.v, r.omega};
+    }
+    EXPECT_TRUE(r.heldByWall);
+    EXPECT_LT(std::abs(s.axis(2)), 1e-6);
+    EXPECT_NEAR(s.centre(2)/(0.5*shape.diameter()), 1, 1e-6);
+    EXPECT_GE(s.centre(2) - 0.5*shape.length()*std::abs(s.axis(2)), 0);
+    const tensor3 R = drag.translation(s.axis);
+    EXPECT_EQ(r.heldDrag(R), R);
+
+    laws.F = -laws.F;
+    const fiberStepResult up = stepper.take(shape, s, laws, 1e-4, &walls);
+    EXPECT_FALSE(up.heldByWall);
+    EXPECT_GT(up.v(2), 0);
+    // Beyond a wall: held its reach below it; too long to fit: mid-gap
+    EXPECT_NEAR(walls.heightClear(1, vector3(0, 0, 1), 1e-4, 1e-5),
+        4e-4 - 0.55e-4, 1e-18);
+    EXPECT_EQ(walls.heightClear(1, vector3(0, 0, 1), 1e-3, 1e-5), 2e-4);
 }

@@ -1,10 +1,10 @@
-// Magnetic charges: Coulomb's law, coaxial rods, the third law over
-// periodic images, wall images, shift invariance, shell convergence,
+// Magnetic charges: Coulomb's law, coaxial rods, wall images,
 // magnetisation laws, and a magnetised fiber in shear against the analytic
-// rotation period and locked angle
+// rotation period and locked angle (the periodic sums: poleSumTest.C)
 
 #include "magneticCharges.H"
 #include "spheroidDrag.H"
+#include "fiberStep.H"
 
 #include <gtest/gtest.h>
 
@@ -20,66 +20,6 @@ namespace
 
 const double k = magneticCharges::mu0/(4*M_PI);
 const Vector3d ez(0, 0, 1);
-
-struct rod
-{
-    Vector3d c, z;
-};
-
-// Force and torque on rod i from rod j and j's periodic copies within
-// 'shells' of the minimum image (self copies for i == j), box L in x, y
-void periodicForce
-(
-    const std::vector<rod>& rods, const int i, const int j, const Vector3d& L,
-    const int shells, Vector3d& F, Vector3d& T
-)
-{
-    const double l = 1e-4, D = 1e-5, M = 1e5;
-    Vector3d d = rods[j].c - rods[i].c;
-    for (int c = 0; c < 2; ++c)
-    {
-        d(c) -= L(c)*std::round(d(c)/L(c));
-    }
-    std::vector<magneticPole> sources;
-    for (int nx = -shells; nx <= shells; ++nx)
-    {
-        for (int ny = -shells; ny <= shells; ++ny)
-        {
-            if (i == j && nx == 0 && ny == 0)
-            {
-                continue;
-            }
-            const Vector3d cj = rods[i].c + d + Vector3d(nx*L(0), ny*L(1), 0);
-            for (const magneticPole& p :
-                 magneticCharges::poles(cj, rods[j].z, l, D, M, ez))
-            {
-                sources.push_back(p);
-            }
-        }
-    }
-    magneticCharges::addForceAndTorque
-    (
-        magneticCharges::poles(rods[i].c, rods[i].z, l, D, M, ez),
-        rods[i].c, sources, 0.5*D, F, T
-    );
-}
-
-std::vector<rod> randomRods
-(
-    const int n, const Vector3d& L, const unsigned seed, const bool alongField
-)
-{
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<rod> rods;
-    for (int i = 0; i < n; ++i)
-    {
-        const Vector3d c(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
-        const Vector3d z(u(gen) - 0.5, u(gen) - 0.5, u(gen));
-        rods.push_back({c, alongField ? ez : Vector3d(z.normalized())});
-    }
-    return rods;
-}
 
 } // End anonymous namespace
 
@@ -149,11 +89,16 @@ TEST(magneticCharges, coaxialRodsAttractAsTheFourTermSum)
     {
         Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
         const auto pj = magneticCharges::poles(s*ez, ez, l, D, M, ez);
-        magneticCharges::addForceAndTorque
-        (
-            magneticCharges::poles(Vector3d::Zero(), ez, l, D, M, ez),
-            Vector3d::Zero(), {pj[0], pj[1]}, 0.5*D, F, T
-        );
+        for (const magneticPole& a :
+             magneticCharges::poles(Vector3d::Zero(), ez, l, D, M, ez))
+        {
+            for (const magneticPole& b : pj)
+            {
+                const Vector3d Fab(magneticCharges::coulomb(a, b, 0.5*D));
+                F += Fab;
+                T += a.position.cross(Fab);
+            }
+        }
         const double expected = k*q*q
            *(-2/(s*s) + 1/((s - l)*(s - l)) + 1/((s + l)*(s + l)));
         EXPECT_NEAR(F(2)/expected, 1, 1e-9) << "s " << s;
@@ -164,79 +109,6 @@ TEST(magneticCharges, coaxialRodsAttractAsTheFourTermSum)
             // Far field: two dipoles m = q l, F = 6 k m^2/s^4
             EXPECT_NEAR(F(2)/(6*k*q*q*l*l/std::pow(s, 4)), 1, 1e-3);
         }
-    }
-}
-
-TEST(magneticCharges, thirdLawOverRealAndPeriodicPairs)
-{
-    const Vector3d L(1e-3, 8e-4, 1e-3);
-    const std::vector<rod> rods = randomRods(20, L, 9, false);
-    Vector3d total = Vector3d::Zero();
-    double scale = 0;
-    for (int i = 0; i < 20; ++i)
-    {
-        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
-        for (int j = 0; j < 20; ++j)
-        {
-            periodicForce(rods, i, j, L, 2, F, T);
-        }
-        total += F;
-        scale = std::max(scale, F.norm());
-    }
-    EXPECT_LT(total.norm(), 1e-12*scale);
-}
-
-TEST(magneticCharges, ferromagneticWallAttractsAFiberStandingNearIt)
-{
-    const double l = 1e-4, D = 1e-5, M = 1e5, H = 1e-3;
-    const std::vector<rod> rods
-    {
-        {Vector3d(2e-4, 5e-4, 1e-4), ez},
-        {Vector3d(6e-4, 5e-4, 5e-4), ez}
-    };
-    for (const int reflections : {0, 1, 3})
-    {
-        // Two fibers along the field; the total force is the images' pull
-        Vector3d total = Vector3d::Zero(), images = Vector3d::Zero();
-        for (int i = 0; i < 2; ++i)
-        {
-            std::vector<magneticPole> real, mirrored;
-            for (int j = 0; j < 2; ++j)
-            {
-                for (const magneticPole& p :
-                     magneticCharges::poles(rods[j].c, rods[j].z, l, D, M, ez))
-                {
-                    if (j != i)
-                    {
-                        real.push_back(p);
-                    }
-                    magneticCharges::addWallImages
-                    (
-                        p, 0, H, reflections, mirrored
-                    );
-                }
-            }
-            const auto pi =
-                magneticCharges::poles(rods[i].c, rods[i].z, l, D, M, ez);
-            Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
-            Vector3d Fi = Vector3d::Zero(), Ti = Vector3d::Zero();
-            magneticCharges::addForceAndTorque
-            (
-                pi, rods[i].c, real, 0.5*D, F, T
-            );
-            magneticCharges::addForceAndTorque
-            (
-                pi, rods[i].c, mirrored, 0.5*D, Fi, Ti
-            );
-            if (i == 0)
-            {
-                // 0.05 mm from the bottom wall: pulled down
-                EXPECT_LT(Fi(2), 0) << "reflections " << reflections;
-            }
-            total += F + Fi;
-            images += Fi;
-        }
-        EXPECT_LT((total - images).norm(), 1e-12*images.norm());
     }
 }
 
@@ -264,59 +136,6 @@ TEST(magneticCharges, wallImagesAlternateAndRepeat)
         }
         EXPECT_EQ(found, 1) << "image at " << e.first;
     }
-}
-
-TEST(magneticCharges, shiftedFibersFeelTheSameForces)
-{
-    // Images chosen relative to each fiber: a common shift, wrapped across
-    // the cyclic faces, changes nothing
-    const Vector3d L(1e-3, 1e-3, 1e-3);
-    const std::vector<rod> rods = randomRods(8, L, 4, false);
-    std::vector<rod> shifted;
-    const Vector3d shift(0.37e-3, 0.81e-3, 0);
-    for (const rod& r : rods)
-    {
-        Vector3d c = r.c + shift;
-        for (int d = 0; d < 2; ++d)
-        {
-            c(d) -= L(d)*std::floor(c(d)/L(d));
-        }
-        shifted.push_back({c, r.z});
-    }
-    for (int i = 0; i < 8; ++i)
-    {
-        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
-        Vector3d Fs = Vector3d::Zero(), Ts = Vector3d::Zero();
-        for (int j = 0; j < 8; ++j)
-        {
-            periodicForce(rods, i, j, L, 3, F, T);
-            periodicForce(shifted, i, j, L, 3, Fs, Ts);
-        }
-        EXPECT_LT((F - Fs).norm(), 1e-9*F.norm());
-        EXPECT_LT((T - Ts).norm(), 1e-9*T.norm());
-    }
-}
-
-TEST(magneticCharges, shellSumConverges)
-{
-    // Fibers along the field in a slab periodic in x and y: the force from
-    // more shells of copies settles
-    const Vector3d L(5e-4, 5e-4, 1e-3);
-    const std::vector<rod> rods = randomRods(6, L, 2, true);
-    std::vector<double> forces;
-    for (const int shells : {2, 4, 8, 16})
-    {
-        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
-        for (int j = 0; j < 6; ++j)
-        {
-            periodicForce(rods, 0, j, L, shells, F, T);
-        }
-        forces.push_back(F(2));
-    }
-    const double d1 = std::abs(forces[1] - forces[0]);
-    const double d3 = std::abs(forces[3] - forces[2]);
-    EXPECT_LT(d3, 0.25*d1);
-    EXPECT_LT(d3, 1e-2*std::abs(forces[3]));
 }
 
 TEST(magneticCharges, demagnetisationAndMagnetisationLaws)
@@ -379,41 +198,67 @@ void magnetisedFiberInShear
         Eigen::Matrix3d::Zero()
     };
     flow.E(0, 2) = flow.E(2, 0) = 0.5*gammaDot;
-    Vector3d z(1, 0, 0), v = Vector3d::Zero(), omega = Vector3d::Zero();
+    // The cloud's laws for it: drag and the field torque, implicit in the
+    // turn
+    struct dragAndFieldTorque
+    :
+        public fiberLaws
+    {
+        const spheroidDrag& drag;
+        const localFlow& flow;
+        double l, D, M, H0;
+
+        dragAndFieldTorque
+        (
+            const spheroidDrag& d, const localFlow& u, double l, double D,
+            double M, double H0
+        )
+        :
+            drag(d), flow(u), l(l), D(D), M(M), H0(H0)
+        {}
+
+        void addTo
+        (
+            fiberMotionSystem& system,
+            const Vector3d& zLaw,
+            const axisLinearisation& axisMotion,
+            double
+        ) const override
+        {
+            drag.addTo(system, zLaw, flow);
+            magneticCharges::addFieldTorque
+            (
+                system, zLaw, axisMotion, l, D, M, H0, ez
+            );
+        }
+
+        double frictionRatio(const Vector3d&, const Vector3d&) const override
+        {
+            return 0;
+        }
+    };
+    const dragAndFieldTorque laws(drag, flow, l, D, M, H0);
+    const fiberStep stepper(orientationScheme::midpoint, true);
+    fiberState s{Vector3d::Zero(), Vector3d(1, 0, 0), Vector3d::Zero(),
+        Vector3d::Zero()};
     const double dt = 1e-3;
     std::vector<double> crossings;
     double t = 0;
     for (int step = 0; step < 100000 && crossings.size() < 3; ++step)
     {
-        // Midpoint orientation scheme
-        const Vector3d v0 = v, omega0 = omega;
-        Vector3d zLaw = z;
-        for (int pass = 0; pass < 2; ++pass)
-        {
-            v = v0;
-            omega = omega0;
-            fiberMotionSystem system;
-            system.addInertia(shape, z, v0, omega0, dt);
-            drag.addTo(system, zLaw, flow);
-            system.addTorque
-            (
-                magneticCharges::fieldTorque(zLaw, l, D, M, H0, ez)
-            );
-            system.solve(v, omega);
-            zLaw = rotateAxis(z, omega, 0.5*dt);
-        }
-        const double z0 = z(2)*z(0);
-        z = rotateAxis(z, omega, dt);
+        const double z0 = s.axis(2)*s.axis(0);
+        const fiberStepResult r = stepper.take(shape, s, laws, dt);
+        s = {s.centre, r.axis, r.v, r.omega};
         t += dt;
-        const double z1 = z(2)*z(0);
-        if (z0 > 0 && z1 <= 0 && std::abs(z(0)) > 0.5)
+        const double z1 = s.axis(2)*s.axis(0);
+        if (z0 > 0 && z1 <= 0 && std::abs(s.axis(0)) > 0.5)
         {
             crossings.push_back(t - dt*z1/(z1 - z0));
         }
     }
     // Crossings of the flow direction come every half turn
     period = crossings.size() >= 3 ? 2*(crossings[2] - crossings[1]) : 0;
-    theta = std::atan2(z(2), z(0));
+    theta = std::atan2(s.axis(2), s.axis(0));
 }
 
 } // End anonymous namespace
@@ -448,61 +293,6 @@ TEST(magneticCharges, fiberInShearRotatesOrLocksAsTheAnalyticModel)
         const double line = std::fmod(theta + 2*M_PI, M_PI);
         EXPECT_NEAR(line/std::atan(tanStar), 1, 1e-3) << "K/Kc " << KoverKc;
     }
-}
-
-TEST(magneticCharges, cutoffSumConvergesToTheDirectSum)
-{
-    // The same image set (minimum image plus 4 shells), summed over the
-    // copies whose centres lie within a radius: the error falls as the
-    // radius grows and vanishes once it holds them all
-    const Vector3d L(5e-4, 5e-4, 1e-3);
-    const std::vector<rod> rods = randomRods(10, L, 12, true);
-    const int shells = 4;
-    auto force = [&](const double radius)
-    {
-        Vector3d F = Vector3d::Zero(), T = Vector3d::Zero();
-        std::vector<magneticPole> sources;
-        for (int j = 0; j < 10; ++j)
-        {
-            Vector3d d = rods[j].c - rods[0].c;
-            for (int c = 0; c < 2; ++c)
-            {
-                d(c) -= L(c)*std::round(d(c)/L(c));
-            }
-            for (int nx = -shells; nx <= shells; ++nx)
-            {
-                for (int ny = -shells; ny <= shells; ++ny)
-                {
-                    const Vector3d dn = d + Vector3d(nx*L(0), ny*L(1), 0);
-                    if ((j == 0 && nx == 0 && ny == 0) || dn.norm() > radius)
-                    {
-                        continue;
-                    }
-                    for (const magneticPole& p : magneticCharges::poles
-                         (rods[0].c + dn, ez, 1e-4, 1e-5, 1e5, ez))
-                    {
-                        sources.push_back(p);
-                    }
-                }
-            }
-        }
-        magneticCharges::addForceAndTorque
-        (
-            magneticCharges::poles(rods[0].c, ez, 1e-4, 1e-5, 1e5, ez),
-            rods[0].c, sources, 0.5e-5, F, T
-        );
-        return F;
-    };
-    const Vector3d direct = force(1e9);
-    double last = 1e300;
-    for (const double radius : {2.5e-4, 5e-4, 1e-3, 2e-3})
-    {
-        const double error = (force(radius) - direct).norm()/direct.norm();
-        EXPECT_LT(error, last) << "radius " << radius;
-        last = error;
-    }
-    EXPECT_LT(last, 1e-3);
-    EXPECT_EQ((force(1e-2) - direct).norm(), 0);
 }
 
 // The field torque's axis gradient against central differences, and the

@@ -17,6 +17,7 @@ License
 #include "spheroidStresslet.H"
 #include "sceneEstimates.H"
 #include "dictionaryKeys.H"
+#include "submodelLaws.H"
 
 #include <algorithm>
 #include <array>
@@ -25,11 +26,11 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-const Foam::Enum<Foam::fiberCloud::orientationSchemeType>
+const Foam::Enum<fiberCore::orientationScheme>
 Foam::fiberCloud::orientationSchemeNames
 ({
-    { orientationSchemeType::Euler, "Euler" },
-    { orientationSchemeType::midpoint, "midpoint" },
+    { fiberCore::orientationScheme::Euler, "Euler" },
+    { fiberCore::orientationScheme::midpoint, "midpoint" },
 });
 
 
@@ -597,103 +598,28 @@ void Foam::fiberCloud::evolveFiber
 {
     const fiberCore::localFlow flow = sampling_->sample(p);
     const fiberCore::fiberShape shape(p.length(), p.diameter(), density_);
-    const fiberCore::vector3 z0(toEigen(p.axis()));
-    const fiberCore::vector3 v0(toEigen(p.U()));
-    const fiberCore::vector3 omega0(toEigen(p.omega()));
-    const fiberCore::vector3 Fbody(bodyForce_->force(shape));
-
-    fiberCore::vector3 v, omega;
-    fiberCore::fiberMotionSystem solved;
-    auto solveWithLawsAt = [&]
+    const submodelLaws laws
     (
-        const fiberCore::vector3& zLaw,
-        const fiberCore::axisLinearisation& axisMotion
-    )
+        p, shape, flow, hydrodynamics_(), contact_(), magnetic_(),
+        bodyForce_->force(shape)
+    );
+    const vector centre(p.position());
+    const fiberCore::fiberState old
     {
-        // Friction times scale; returns the largest friction over its
-        // Coulomb limit mu |F_n| at the solved velocities
-        auto solveWithFriction = [&](const scalar scale)
-        {
-            fiberCore::fiberMotionSystem system;
-            if (particleInertia_)
-            {
-                system.addInertia(shape, z0, v0, omega0, dt);
-            }
-            hydrodynamics_->addTo(shape, zLaw, flow, system);
-            contact_->addTo(p, system, scale);
-            magnetic_->addTo(p, zLaw, axisMotion, system);
-            system.addForce(Fbody);
-            system.solve(v, omega);
-            solved = system;
-            return contact_->frictionRatio(v, omega);
-        };
-
-        // Where friction would exceed its limit, the largest scale that
-        // keeps it within, by bisection (no friction is always within)
-        scalar ratio = solveWithFriction(1);
-        if (ratio > 1 + 1e-9)
-        {
-            scalar within = 0, beyond = 1;
-            for (label k = 0; k < 20; ++k)
-            {
-                const scalar scale = 0.5*(within + beyond);
-                (solveWithFriction(scale) > 1 ? beyond : within) = scale;
-            }
-            ratio = solveWithFriction(within);
-        }
-        frictionRatio_ = max(frictionRatio_, ratio);
+        toEigen(centre), toEigen(p.axis()), toEigen(p.U()), toEigen(p.omega())
     };
 
-    // Euler: the axis-dependent laws at the new axis, linearised about the
-    // old one (first order, L-stable); midpoint: at the axis half a step
-    // on, about the old axis, then again about the axis this predicts
-    // (second order, A-stable)
-    fiberCore::vector3 zLaw(z0);
-    const bool midpoint =
-        orientationScheme_ == orientationSchemeType::midpoint;
-    const scalar lever = midpoint ? 0.5*dt : dt;
-    solveWithLawsAt(zLaw, {z0, lever, fiberCore::vector3::Zero()});
-    if (midpoint)
-    {
-        zLaw = fiberCore::rotateAxis(z0, omega, 0.5*dt);
-        solveWithLawsAt(zLaw, {z0, lever, omega});
-    }
-    const vector centre(p.position());
-
-    // Without wall contacts the walls stop the fibers' ends: a normal force
-    // at each end that would pass a wall within the step, with its torque,
-    // solved with the fiber (the wall pushes, never pulls); then the centre
-    // is held clear of the walls exactly. A fiber a wall holds does not
-    // follow the fluid, which sees the drag of the held fiber
-    bool heldByWall = false;
-    if (!contact_->walls())
-    {
-        std::vector<fiberCore::pointStop> stops;
-        for (const scalar end : {-0.5, 0.5})
-        {
-            const fiberCore::vector3 lever(end*p.length()*z0);
-            const scalar height = centre.z() + lever.z();
-            const scalar r = 0.5*p.diameter();
-            stops.push_back
-            (
-                {lever, {0, 0, 1}, -(height - r - box_.zMin())/dt}
-            );
-            stops.push_back
-            (
-                {lever, {0, 0, -1}, -(box_.zMax() - height - r)/dt}
-            );
-        }
-        heldByWall = solved.solveWithStops(stops, v, omega);
-    }
-    const vector axis(toFoam(fiberCore::rotateAxis(z0, omega, dt)));
-    if (!contact_->walls())
-    {
-        const scalar z = centre.z() + dt*v.z();
-        const scalar clear =
-            box_.heightClearOfWalls(z, axis, p.length(), p.diameter());
-        heldByWall = heldByWall || clear != z;
-        v.z() += (clear - z)/dt;
-    }
+    // Without wall contacts the walls stop the fibers' ends by themselves
+    const fiberCore::stoppingWalls walls{box_.zMin(), box_.zMax()};
+    const fiberCore::fiberStepResult step = step_.take
+    (
+        shape, old, laws, dt, contact_->walls() ? nullptr : &walls
+    );
+    frictionRatio_ = max(frictionRatio_, step.frictionRatio);
+    const fiberCore::vector3& v = step.v;
+    const fiberCore::vector3& omega = step.omega;
+    const fiberCore::vector3& zLaw = step.zLaw;
+    const fiberCore::vector3& z0 = old.axis;
 
     // Hydrodynamic reaction on the fluid, and the totals on the fibers
     fiberCore::vector3 Fh, Th;
@@ -704,11 +630,7 @@ void Foam::fiberCloud::evolveFiber
     );
     const scalar heldDrag = max
     (
-        fiberCore::largestSymmetricEigenvalue
-        (
-            heldByWall ? drag : solved.heldDrag(drag)
-        ),
-        0
+        fiberCore::largestSymmetricEigenvalue(step.heldDrag(drag)), 0
     );
     // The stresslet, where the stress output or the coupling takes it
     const tensor S
@@ -724,7 +646,7 @@ void Foam::fiberCloud::evolveFiber
 
     if (stress_.valid())
     {
-        addStress(p, shape, S, z0, zLaw, v, omega, lever, weight);
+        addStress(p, shape, S, z0, zLaw, v, omega, step.lever, weight);
     }
 
     const fiberCore::vector3 w(flow.u - v);
@@ -733,7 +655,7 @@ void Foam::fiberCloud::evolveFiber
 
     p.U() = toFoam(v);
     p.omega() = toFoam(omega);
-    p.axis() = axis;
+    p.axis() = toFoam(step.axis);
 }
 
 
@@ -761,9 +683,10 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     diameter_(dict_.subDict("fibers").get<scalar>("diameter")),
     density_(dict_.subDict("fibers").get<scalar>("density")),
     particleInertia_(dict_.get<bool>("particleInertia")),
-    orientationScheme_
+    step_
     (
-        orientationSchemeNames.get("orientationScheme", dict_)
+        orientationSchemeNames.get("orientationScheme", dict_),
+        particleInertia_
     ),
     box_(mesh_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),

@@ -62,6 +62,7 @@ SourceFiles
 #include "fiberHistory.H"
 #include "fiberStress.H"
 #include "cloudTimes.H"
+#include "fiberStep.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -79,13 +80,7 @@ class fiberCloud
 public:
 
     //- Where the laws are evaluated for the axis update
-    enum class orientationSchemeType
-    {
-        Euler,
-        midpoint
-    };
-
-    static const Enum<orientationSchemeType> orientationSchemeNames;
+    static const Enum<fiberCore::orientationScheme> orientationSchemeNames;
 
 
 private:
@@ -110,7 +105,8 @@ private:
 
         bool particleInertia_;
 
-        orientationSchemeType orientationScheme_;
+        //- One fiber's time step (orientation scheme, particle inertia)
+        fiberCore::fiberStep step_;
 
         shearBox box_;
 

@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fiberHistory.H"
+#include "fiberRecord.H"
 #include "fiberCloud.H"
 #include "SortableList.H"
 #include "dictionaryKeys.H"
@@ -90,24 +91,14 @@ void Foam::fiberHistory::record()
         return;
     }
 
-    // Rows of the chosen fibers: id, centre, axis, U, omega
-    List<List<FixedList<scalar, 13>>> procRows(Pstream::nProcs());
-    DynamicList<FixedList<scalar, 13>> rows;
+    // The chosen fibers' rows: id, centre, axis, U, omega
+    List<List<fiberRecord>> procRows(Pstream::nProcs());
+    DynamicList<fiberRecord> rows;
     for (const fiberParticle& p : cloud_)
     {
         if (ids_.empty() || ids_.found(p.id()))
         {
-            FixedList<scalar, 13> row;
-            row[0] = p.id();
-            const vector c(p.position());
-            for (direction d = 0; d < 3; ++d)
-            {
-                row[1 + d] = c[d];
-                row[4 + d] = p.axis()[d];
-                row[7 + d] = p.U()[d];
-                row[10 + d] = p.omega()[d];
-            }
-            rows.append(row);
+            rows.append(fiberRecord(p));
         }
     }
     procRows[Pstream::myProcNo()] = rows;
@@ -115,27 +106,27 @@ void Foam::fiberHistory::record()
 
     if (Pstream::master())
     {
-        const List<FixedList<scalar, 13>> all
+        const List<fiberRecord> all
         (
-            ListListOps::combine<List<FixedList<scalar, 13>>>
+            ListListOps::combine<List<fiberRecord>>
             (
-                procRows,
-                accessOp<List<FixedList<scalar, 13>>>()
+                procRows, accessOp<List<fiberRecord>>()
             )
         );
-        SortableList<scalar> order(all.size());
+        SortableList<label> order(all.size());
         forAll(all, i)
         {
-            order[i] = all[i][0];
+            order[i] = all[i].id;
         }
         order.sort();
         const scalar t = cloud_.mesh().time().value();
         for (const label i : order.indices())
         {
-            file_() << t << ' ' << label(all[i][0]);
-            for (label k = 1; k < 13; ++k)
+            const fiberRecord& r = all[i];
+            file_() << t << ' ' << r.id;
+            for (const vector& v : {r.centre, r.axis, r.U, r.omega})
             {
-                file_() << ' ' << all[i][k];
+                file_() << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
             }
             file_() << nl;
         }

@@ -243,21 +243,4 @@ Foam::scalar Foam::shearBox::wallClearance
 }
 
 
-Foam::scalar Foam::shearBox::heightClearOfWalls
-(
-    const scalar z,
-    const vector& axis,
-    const scalar length,
-    const scalar diameter
-) const
-{
-    const scalar reach = 0.5*length*mag(axis.z()) + 0.5*diameter;
-    if (2*reach >= zMax() - zMin())
-    {
-        return 0.5*(zMin() + zMax());
-    }
-    return min(max(z, zMin() + reach), zMax() - reach);
-}
-
-
 // ************************************************************************* //

@@ -103,17 +103,6 @@ public:
         //- Cloud-in-cell deposition kernel on this lattice
         fiberCore::boxKernel kernel() const;
 
-        //- The height nearest z at which a fiber's centre keeps both of
-        //  its ends D/2 from the walls (mid-gap where it does not fit at
-        //  its angle), for unit axis, length and diameter
-        scalar heightClearOfWalls
-        (
-            const scalar z,
-            const vector& axis,
-            const scalar length,
-            const scalar diameter
-        ) const;
-
         //- Smallest distance of a fiber's surface from the walls (< 0: it
         //  cuts a wall), for centre, unit axis, length and diameter
         scalar wallClearance

@@ -14,6 +14,7 @@ License
 #include "spheroidDrag.H"
 #include "PstreamBuffers.H"
 #include "dictionaryKeys.H"
+#include "fiberRecord.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -69,19 +70,6 @@ Foam::scalar distance(const Foam::boundBox& bb, const Foam::point& p)
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-fiberCore::bodyState Foam::contactModels::roughContact::state
-(
-    const fiberParticle& p
-)
-{
-    return fiberCore::bodyState
-    {
-        toEigen(p.position()), toEigen(p.axis()), toEigen(p.U()),
-        toEigen(p.omega()), p.length(), p.diameter()
-    };
-}
-
-
 void Foam::contactModels::roughContact::exchangeHalo(const scalar reach)
 {
     const vector& L = cloud_.box().L();
@@ -94,7 +82,7 @@ void Foam::contactModels::roughContact::exchangeHalo(const scalar reach)
         {
             continue;
         }
-        List<FixedList<scalar, 15>> send;
+        List<fiberRecord> send;
         for (label k = 0; k < nLocal; ++k)
         {
             const fiberCore::bodyState& s = states_[k];
@@ -110,18 +98,7 @@ void Foam::contactModels::roughContact::exchangeHalo(const scalar reach)
             }
             if (nearBy)
             {
-                FixedList<scalar, 15> row;
-                row[0] = ids_[k];
-                for (label c = 0; c < 3; ++c)
-                {
-                    row[1 + c] = s.centre(c);
-                    row[4 + c] = s.axis(c);
-                    row[7 + c] = s.v(c);
-                    row[10 + c] = s.omega(c);
-                }
-                row[13] = s.length;
-                row[14] = s.diameter;
-                send.append(row);
+                send.append(fiberRecord(ids_[k], s));
             }
         }
         UOPstream toProc(proci, buffers);
@@ -136,21 +113,10 @@ void Foam::contactModels::roughContact::exchangeHalo(const scalar reach)
             continue;
         }
         UIPstream fromProc(proci, buffers);
-        const List<FixedList<scalar, 15>> received(fromProc);
-        for (const FixedList<scalar, 15>& row : received)
+        for (const fiberRecord& r : List<fiberRecord>(fromProc))
         {
-            ids_.push_back(label(row[0]));
-            states_.push_back
-            (
-                fiberCore::bodyState
-                {
-                    Eigen::Vector3d(row[1], row[2], row[3]),
-                    Eigen::Vector3d(row[4], row[5], row[6]),
-                    Eigen::Vector3d(row[7], row[8], row[9]),
-                    Eigen::Vector3d(row[10], row[11], row[12]),
-                    row[13], row[14]
-                }
-            );
+            ids_.push_back(r.id);
+            states_.push_back(r.body());
         }
     }
 }
@@ -298,7 +264,7 @@ void Foam::contactModels::roughContact::update()
     ids_.clear();
     for (const fiberParticle& p : cloud_)
     {
-        states_.push_back(state(p));
+        states_.push_back(fiberRecord(p).body());
         ids_.push_back(p.id());
     }
     const label nLocal = states_.size();
@@ -437,7 +403,7 @@ void Foam::contactModels::roughContact::addTo
     parameters.frictionScale = frictionScale;
     records_.clear();
 
-    const fiberCore::bodyState i = state(p);
+    const fiberCore::bodyState i(fiberRecord(p).body());
     for (const label m : near_[p.id()])
     {
         fiberCore::bodyState j = states_[m];
@@ -465,19 +431,10 @@ Foam::scalar Foam::contactModels::roughContact::frictionRatio
     const fiberCore::vector3& omega
 ) const
 {
-    scalar ratio = 0;
-    for (const fiberCore::contactRecord& r : records_)
-    {
-        const scalar limit = parameters_.friction*r.normalForce.norm();
-        if (r.frictionResistance > 0 && limit > 0)
-        {
-            ratio = max
-            (
-                ratio, fiberCore::frictionForce(r, v, omega).norm()/limit
-            );
-        }
-    }
-    return ratio;
+    return fiberCore::frictionRatio
+    (
+        records_, parameters_.friction, v, omega
+    );
 }
 
 

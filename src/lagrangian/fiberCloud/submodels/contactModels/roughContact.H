@@ -139,8 +139,6 @@ class roughContact
         //- The normal law's stiffness F_c/(2 delta)
         scalar stiffness() const;
 
-        static fiberCore::bodyState state(const fiberParticle& p);
-
         //- Add the other processors' fibers that can touch local ones
         void exchangeHalo(const scalar reach);
 

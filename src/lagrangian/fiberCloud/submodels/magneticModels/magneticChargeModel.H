@@ -51,8 +51,7 @@ SourceFiles
 #define magneticChargeModel_H
 
 #include "magneticModel.H"
-#include "magneticCharges.H"
-#include "periodicBins.H"
+#include "periodicPoleSum.H"
 #include "vector.H"
 #include "HashTable.H"
 #include "Enum.H"
@@ -72,28 +71,6 @@ class magneticChargeModel
 :
     public magneticModel
 {
-    //- A charge of a fiber or of its wall image, and the centre of the
-    //  body (fiber or image) that carries it, relative to the fiber's centre
-    struct chargeSource
-    {
-        fiberCore::magneticPole pole;
-        fiberCore::vector3 owner;
-    };
-
-    //- The pole forces' action on a fiber: force, torque about its centre,
-    //  its share of the particle stress, the forces of the bottom and the
-    //  top wall's images (those below and above the box), and its stiffest
-    //  pole pair (magneticCharges::pairStiffness)
-    struct poleAction
-    {
-        vector force;
-        vector torque;
-        fiberCore::tensor3 stress;
-        FixedList<vector, 2> wallForces;
-        scalar stiffness;
-    };
-
-
     //- Laws for the fibers' magnetisation at the field H0
     enum class magnetisationLaw { constant, linear, saturating };
 
@@ -107,25 +84,14 @@ class magneticChargeModel
 
         scalar H0_;
         vector direction_;
-        scalar M_;
         bool fieldTorque_;
-        label shells_;
-        bool wallImages_;
-        label reflections_;
-        scalar cutoff_;
         bool checkCutoff_;
 
-        //- Every fiber: id, centre, axis, length, diameter
-        List<FixedList<scalar, 9>> fibers_;
+        //- The pole sum's settings (the magnetisation M among them)
+        fiberCore::poleSumSettings settings_;
 
-        //- Every fiber's poles and their wall images
-        std::vector<std::vector<chargeSource>> sources_;
-
-        //- Cell list over all fibers, for a cut-off below half the box
-        autoPtr<fiberCore::periodicBins> bins_;
-
-        //- The pole forces and torques on the local fibers, by id
-        HashTable<poleAction, label, Hash<label>> forces_;
+        //- The pole forces' action on the local fibers, by id
+        HashTable<fiberCore::poleAction, label, Hash<label>> forces_;
 
         //- The stiffest pole pair of the cloud at the last update
         scalar stiffestPair_;
@@ -136,28 +102,9 @@ class magneticChargeModel
         //- Read the magnetisation law and evaluate it at H0
         scalar readMagnetisation(const dictionary& dict) const;
 
-        //- The charges of a fiber (centre c, axis, length, diameter): its
-        //  poles if real, and with wall images their images, relative to c
-        std::vector<chargeSource> sourcesOf
-        (
-            const fiberCore::vector3& c,
-            const fiberCore::vector3& axis,
-            const scalar length,
-            const scalar diameter,
-            const bool real
-        ) const;
-
         //- Stable explicit step of a pole pair of the given stiffness,
         //  taken as a contact's at the fiber's most mobile point
         scalar stepLimitOfPairs(const scalar stiffness) const;
-
-        //- Action on a local fiber of all sources (within the cut-off, if
-        //  asked)
-        poleAction poleForces
-        (
-            const fiberParticle& p,
-            const bool useCutoff
-        ) const;
 
 
 public:
@@ -175,7 +122,7 @@ public:
 
         virtual scalar magnetisation() const
         {
-            return M_;
+            return settings_.M;
         }
 
         virtual scalar maxDeltaT() const;

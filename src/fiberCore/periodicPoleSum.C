@@ -1,0 +1,242 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "periodicPoleSum.H"
+#include "spheroidStresslet.H"
+
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+std::vector<fiberCore::periodicPoleSum::chargeSource>
+fiberCore::periodicPoleSum::sourcesOf
+(
+    const magneticFiber& f,
+    const bool real
+) const
+{
+    // The images of the centre, in the order of each pole's images, are
+    // the centres of the image fibers
+    std::vector<magneticPole> centres;
+    if (settings_.wallImages)
+    {
+        magneticCharges::addWallImages
+        (
+            {f.centre, 1}, zMin(), zMax(), settings_.reflections, centres
+        );
+    }
+
+    std::vector<chargeSource> sources;
+    for
+    (
+        const magneticPole& pole
+      : magneticCharges::poles
+        (
+            f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
+        )
+    )
+    {
+        if (real)
+        {
+            sources.push_back
+            (
+                {{pole.position - f.centre, pole.charge}, vector3::Zero()}
+            );
+        }
+        if (!settings_.wallImages)
+        {
+            continue;
+        }
+        std::vector<magneticPole> images;
+        magneticCharges::addWallImages
+        (
+            pole, zMin(), zMax(), settings_.reflections, images
+        );
+        for (std::size_t k = 0; k < images.size(); ++k)
+        {
+            sources.push_back
+            (
+                {
+                    {images[k].position - f.centre, images[k].charge},
+                    centres[k].position - f.centre
+                }
+            );
+        }
+    }
+    return sources;
+}
+
+
+fiberCore::vector3 fiberCore::periodicPoleSum::minimumImage
+(
+    const vector3& d
+) const
+{
+    vector3 nearest(d);
+    for (int c = 0; c < 2; ++c)
+    {
+        nearest(c) -= L_(c)*std::round(d(c)/L_(c));
+    }
+    return nearest;
+}
+
+
+void fiberCore::periodicPoleSum::addSources
+(
+    const magneticFiber& f,
+    const std::array<magneticPole, 2>& poles,
+    const std::vector<chargeSource>& sources,
+    const vector3& c,
+    poleAction& action
+) const
+{
+    const double radius = 0.5*f.diameter;
+    for (const chargeSource& b : sources)
+    {
+        const magneticPole charge{c + b.pole.position, b.pole.charge};
+        vector3 Fb(vector3::Zero());
+        for (const magneticPole& a : poles)
+        {
+            const vector3 Fab(magneticCharges::coulomb(a, charge, radius));
+            Fb += Fab;
+            action.torque += (a.position - f.centre).cross(Fab);
+            action.stiffness = std::max
+            (
+                action.stiffness,
+                magneticCharges::pairStiffness(a, charge, radius)
+            );
+        }
+        action.force += Fb;
+        const double z = charge.position(2);
+        if (z < zMin() || z > zMax())
+        {
+            action.wallForces[z > zMax()] += Fb;
+            const double wall = z > zMax() ? zMax() : zMin();
+            action.stress +=
+                pairVirial(vector3(0, 0, f.centre(2) - wall), Fb);
+        }
+        else
+        {
+            action.stress += pairVirial(0.5*(f.centre - c - b.owner), Fb);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+fiberCore::periodicPoleSum::periodicPoleSum
+(
+    const poleSumSettings& settings,
+    const vector3& origin,
+    const vector3& L
+)
+:
+    settings_(settings),
+    origin_(origin),
+    L_(L)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void fiberCore::periodicPoleSum::setFibers
+(
+    const std::vector<magneticFiber>& fibers
+)
+{
+    fibers_ = fibers;
+    sources_.clear();
+    for (const magneticFiber& f : fibers_)
+    {
+        sources_.push_back(sourcesOf(f, true));
+    }
+
+    bins_.reset();
+    const double cutoff = settings_.cutoff;
+    if (cutoff > 0 && cutoff < 0.5*std::min(L_(0), L_(1)))
+    {
+        bins_.reset(new periodicBins(origin_, L_, cutoff, {true, true, false}));
+        for (std::size_t j = 0; j < fibers_.size(); ++j)
+        {
+            bins_->insert(int(j), fibers_[j].centre);
+        }
+    }
+}
+
+
+fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
+(
+    const magneticFiber& f,
+    const bool useCutoff
+) const
+{
+    const auto poles = magneticCharges::poles
+    (
+        f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
+    );
+    poleAction action
+    {
+        vector3::Zero(), vector3::Zero(), tensor3::Zero(),
+        {vector3::Zero(), vector3::Zero()}, 0
+    };
+
+    const double cutoff = useCutoff ? settings_.cutoff : 0;
+    if (useCutoff && bins_)
+    {
+        for (const int j : bins_->neighbours(f.centre))
+        {
+            const vector3 d(minimumImage(fibers_[j].centre - f.centre));
+            if (fibers_[j].id != f.id && d.norm() <= cutoff)
+            {
+                addSources(f, poles, sources_[j], f.centre + d, action);
+            }
+        }
+    }
+    else
+    {
+        const int n = settings_.shells;
+        for (std::size_t j = 0; j < fibers_.size(); ++j)
+        {
+            const vector3 d(minimumImage(fibers_[j].centre - f.centre));
+            const bool self = fibers_[j].id == f.id;
+            for (int nx = -n; nx <= n; ++nx)
+            {
+                for (int ny = -n; ny <= n; ++ny)
+                {
+                    const vector3 dn(d + vector3(nx*L_(0), ny*L_(1), 0));
+                    if
+                    (
+                        !(self && nx == 0 && ny == 0)
+                     && (cutoff == 0 || dn.norm() <= cutoff)
+                    )
+                    {
+                        addSources
+                        (
+                            f, poles, sources_[j], f.centre + dn, action
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    // The fiber's own wall images (its real poles excluded)
+    if (settings_.wallImages)
+    {
+        addSources(f, poles, sourcesOf(f, false), f.centre, action);
+    }
+
+    action.stress += coupleStress(action.torque);
+    return action;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,172 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    fiberCore::periodicPoleSum
+
+Description
+    The magnetic pole forces (magneticCharges) on fibers in a box periodic
+    in x and y between the walls z = zMin, zMax: each fiber sees every
+    fiber, itself excluded, at the minimum image and in 'shells' rings of
+    periodic copies around it (chosen relative to itself, so that a
+    common shift changes nothing), and with wall images (ferromagnetic
+    walls, up to 2k + 1 reflections) the images of every fiber and its
+    own. A cut-off radius keeps the copies whose centres lie within it;
+    below half the box a cell list finds them among the minimum images.
+
+    The action on a fiber: force, torque about its centre, its share of
+    the particle stress (a pair's virial over half the centres'
+    separation; an image's force against the wall beyond which it lies,
+    over the fiber's distance from that wall; the torque's couple
+    stress), the forces of the bottom and the top wall's images, and its
+    stiffest pole pair (magneticCharges::pairStiffness).
+
+SourceFiles
+    periodicPoleSum.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_periodicPoleSum_H
+#define fiberCore_periodicPoleSum_H
+
+#include "magneticCharges.H"
+#include "periodicBins.H"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace fiberCore
+{
+
+//- A fiber as the pole sum sees it
+struct magneticFiber
+{
+    int id;
+    vector3 centre;
+    vector3 axis;
+    double length;
+    double diameter;
+};
+
+
+//- What the sum includes
+struct poleSumSettings
+{
+    //- Magnetisation [A/m] and field direction
+    double M;
+    vector3 eH;
+
+    //- Rings of periodic copies beyond the minimum image
+    int shells;
+
+    //- Wall images, up to 2 reflections + 1 reflections
+    bool wallImages;
+    int reflections;
+
+    //- Radius of the copies' centres kept [m]; 0: all
+    double cutoff;
+};
+
+
+//- The pole forces' action on a fiber
+struct poleAction
+{
+    vector3 force;
+    vector3 torque;
+    tensor3 stress;
+    std::array<vector3, 2> wallForces;
+    double stiffness;
+};
+
+
+class periodicPoleSum
+{
+    //- A charge of a fiber or of its wall image, and the centre of the
+    //  body (fiber or image) that carries it, relative to the fiber's
+    //  centre
+    struct chargeSource
+    {
+        magneticPole pole;
+        vector3 owner;
+    };
+
+
+    // Private data
+
+        poleSumSettings settings_;
+
+        //- Box origin and sides: periodic in x and y, walls at the ends
+        //  of z
+        vector3 origin_;
+        vector3 L_;
+
+        std::vector<magneticFiber> fibers_;
+
+        //- Every fiber's charges and, with wall images, their images
+        std::vector<std::vector<chargeSource>> sources_;
+
+        //- Cell list over the fibers, for a cut-off below half the box
+        std::unique_ptr<periodicBins> bins_;
+
+
+    // Private member functions
+
+        double zMin() const { return origin_(2); }
+        double zMax() const { return origin_(2) + L_(2); }
+
+        //- The charges of a fiber relative to its centre: its poles if
+        //  real, and with wall images their images
+        std::vector<chargeSource> sourcesOf
+        (
+            const magneticFiber& f,
+            bool real
+        ) const;
+
+        //- Separation d shifted along x and y to the nearest image
+        vector3 minimumImage(const vector3& d) const;
+
+        //- Add the action of sources carried by a body centred at c on
+        //  the poles of f
+        void addSources
+        (
+            const magneticFiber& f,
+            const std::array<magneticPole, 2>& poles,
+            const std::vector<chargeSource>& sources,
+            const vector3& c,
+            poleAction& action
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        periodicPoleSum
+        (
+            const poleSumSettings& settings,
+            const vector3& origin,
+            const vector3& L
+        );
+
+
+    // Member functions
+
+        //- Every fiber of the box, for the sums that follow
+        void setFibers(const std::vector<magneticFiber>& fibers);
+
+        //- The action on fiber f (one of them, by id) of all the others
+        //  and of all images, within the cut-off if asked
+        poleAction actionOn(const magneticFiber& f, bool useCutoff) const;
+};
+
+
+} // End namespace fiberCore
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,399 @@
+// The magnetic pole sum the cloud runs (periodicPoleSum): the third law,
+// shift invariance, the walls' pull, and its periodic copies, cut-off and
+// wall reflections against an independent converged sum of the charges
+
+#include "periodicPoleSum.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+using Eigen::Vector3d;
+using namespace fiberCore;
+
+namespace
+{
+
+const double l = 1e-4, D = 1e-5, M = 1e5;
+const double k = magneticCharges::mu0/(4*M_PI);
+const Vector3d ez(0, 0, 1);
+
+poleSumSettings settings
+(
+    const int shells,
+    const bool wallImages = false,
+    const int reflections = 1,
+    const double cutoff = 0
+)
+{
+    return poleSumSettings{M, ez, shells, wallImages, reflections, cutoff};
+}
+
+// The charges +-q, q = M pi D^2/4 (z.e_z), at the ends c +- l/2 z
+struct charge
+{
+    Vector3d x;
+    double q;
+};
+
+std::vector<charge> chargesOf(const magneticFiber& f)
+{
+    const double q = M*M_PI*D*D/4*f.axis.dot(ez);
+    return {{f.centre + 0.5*l*f.axis, q}, {f.centre - 0.5*l*f.axis, -q}};
+}
+
+// n fibers at random in the box, their poles (and their periodic copies')
+// at least 2 D apart, so that Coulomb's law holds between every pair
+std::vector<magneticFiber> randomFibers
+(
+    const int n,
+    const Vector3d& L,
+    const unsigned seed,
+    const bool alongField
+)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<magneticFiber> fibers;
+    while (int(fibers.size()) < n)
+    {
+        const Vector3d z(u(gen) - 0.5, u(gen) - 0.5, u(gen));
+        const magneticFiber f
+        {
+            int(fibers.size()),
+            Vector3d(u(gen)*L(0), u(gen)*L(1), (0.1 + 0.8*u(gen))*L(2)),
+            alongField ? ez : Vector3d(z.normalized()), l, D
+        };
+        bool apart = true;
+        for (const magneticFiber& g : fibers)
+        {
+            for (const charge& a : chargesOf(f))
+            {
+                for (const charge& b : chargesOf(g))
+                {
+                    Vector3d r = a.x - b.x;
+                    for (int c = 0; c < 2; ++c)
+                    {
+                        r(c) -= L(c)*std::round(r(c)/L(c));
+                    }
+                    apart = apart && r.norm() > 2*D;
+                }
+            }
+        }
+        if (apart)
+        {
+            fibers.push_back(f);
+        }
+    }
+    return fibers;
+}
+
+poleAction productionAction
+(
+    const std::vector<magneticFiber>& fibers,
+    const int i,
+    const Vector3d& L,
+    const poleSumSettings& s,
+    const bool useCutoff = true
+)
+{
+    periodicPoleSum sum(s, Vector3d::Zero(), L);
+    sum.setFibers(fibers);
+    return sum.actionOn(fibers[i], useCutoff);
+}
+
+// Independent reference: Coulomb's law written out between the point
+// charges, summed over the (2N + 1)^2 copies of every fiber around fiber
+// i (its own uncopied charges excluded), with the images of the walls
+// z = 0 and L_z up to order 'images' (-q at 2nH - z, +q at z + 2nH)
+void squareSum
+(
+    const std::vector<magneticFiber>& fibers,
+    const int i,
+    const Vector3d& L,
+    const int N,
+    const int images,
+    Vector3d& F,
+    Vector3d& T
+)
+{
+    F.setZero();
+    T.setZero();
+    const double H = L(2);
+    for (const magneticFiber& g : fibers)
+    {
+        Vector3d d = g.centre - fibers[i].centre;
+        for (int c = 0; c < 2; ++c)
+        {
+            d(c) -= L(c)*std::round(d(c)/L(c));
+        }
+        // g's charges at its minimum image (real), then their images
+        std::vector<charge> sources;
+        for (const charge& b : chargesOf(g))
+        {
+            sources.push_back({b.x - g.centre + fibers[i].centre + d, b.q});
+        }
+        for (int m = 0; m < 2 && images >= 0; ++m)
+        {
+            const charge b(sources[m]);
+            for (int n = -images; n <= images; ++n)
+            {
+                if (n != 0)
+                {
+                    sources.push_back
+                    (
+                        {Vector3d(b.x(0), b.x(1), b.x(2) + 2*n*H), b.q}
+                    );
+                }
+                sources.push_back
+                (
+                    {Vector3d(b.x(0), b.x(1), 2*n*H - b.x(2)), -b.q}
+                );
+            }
+        }
+        for (int nx = -N; nx <= N; ++nx)
+        {
+            for (int ny = -N; ny <= N; ++ny)
+            {
+                const Vector3d shift(nx*L(0), ny*L(1), 0);
+                const bool self = g.id == fibers[i].id && nx == 0 && ny == 0;
+                for (const charge& a : chargesOf(fibers[i]))
+                {
+                    for (std::size_t m = self ? 2 : 0; m < sources.size(); ++m)
+                    {
+                        const charge& b = sources[m];
+                        const Vector3d r(a.x - b.x - shift);
+                        const Vector3d Fab(k*a.q*b.q*r/std::pow(r.norm(), 3));
+                        F += Fab;
+                        T += (a.x - fibers[i].centre).cross(Fab);
+                    }
+                }
+            }
+        }
+    }
+}
+
+// The converged sum without walls: square sums of 64 and 128 copies per
+// side extrapolated by their tails, 1/N^2 for the force (dipole-dipole,
+// 1/r^4 over the plane) and 1/N for the torque (dipole in a dipole's
+// field, 1/r^3)
+void convergedSum
+(
+    const std::vector<magneticFiber>& fibers,
+    const int i,
+    const Vector3d& L,
+    Vector3d& F,
+    Vector3d& T
+)
+{
+    Vector3d F1, T1, F2, T2;
+    squareSum(fibers, i, L, 64, -1, F1, T1);
+    squareSum(fibers, i, L, 128, -1, F2, T2);
+    F = (4*F2 - F1)/3;
+    T = 2*T2 - T1;
+}
+
+} // End anonymous namespace
+
+
+TEST(periodicPoleSum, thirdLawOverRealAndPeriodicPairs)
+{
+    const Vector3d L(1e-3, 8e-4, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(20, L, 9, false);
+    Vector3d total = Vector3d::Zero();
+    double scale = 0;
+    for (int i = 0; i < 20; ++i)
+    {
+        const Vector3d F(productionAction(fibers, i, L, settings(2)).force);
+        total += F;
+        scale = std::max(scale, F.norm());
+    }
+    EXPECT_LT(total.norm(), 1e-12*scale);
+}
+
+TEST(periodicPoleSum, shiftedFibersFeelTheSameForces)
+{
+    // Images chosen relative to each fiber: a common shift, wrapped across
+    // the cyclic faces, changes nothing
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(8, L, 4, false);
+    std::vector<magneticFiber> shifted(fibers);
+    for (magneticFiber& f : shifted)
+    {
+        f.centre += Vector3d(0.37e-3, 0.81e-3, 0);
+        for (int d = 0; d < 2; ++d)
+        {
+            f.centre(d) -= L(d)*std::floor(f.centre(d)/L(d));
+        }
+    }
+    for (int i = 0; i < 8; ++i)
+    {
+        const poleAction a(productionAction(fibers, i, L, settings(3)));
+        const poleAction b(productionAction(shifted, i, L, settings(3)));
+        EXPECT_LT((a.force - b.force).norm(), 1e-9*a.force.norm());
+        EXPECT_LT((a.torque - b.torque).norm(), 1e-9*a.torque.norm());
+    }
+}
+
+TEST(periodicPoleSum, wallImagesPullFibersToTheWalls)
+{
+    // Two fibers along the field, one 0.05 mm above the bottom wall: it is
+    // pulled down; the pairs cancel, so the total force is the images'
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const std::vector<magneticFiber> fibers
+    {
+        {0, Vector3d(2e-4, 5e-4, 1e-4), ez, l, D},
+        {1, Vector3d(6e-4, 5e-4, 5e-4), ez, l, D}
+    };
+    for (const int reflections : {0, 1, 3})
+    {
+        const poleSumSettings s(settings(0, true, reflections));
+        Vector3d total = Vector3d::Zero(), images = Vector3d::Zero();
+        for (int i = 0; i < 2; ++i)
+        {
+            const poleAction a(productionAction(fibers, i, L, s));
+            if (i == 0)
+            {
+                EXPECT_LT(a.wallForces[0](2), 0) << reflections;
+                EXPECT_LT(a.force(2), 0) << reflections;
+            }
+            total += a.force;
+            images += a.wallForces[0] + a.wallForces[1];
+        }
+        EXPECT_LT((total - images).norm(), 1e-12*images.norm());
+    }
+}
+
+// periodicShells against the converged sum, for random axes (errors over
+// the largest force and torque): the shell sum is the independent square
+// sum of as many copies, and its error falls as 1/S^2 for the force and
+// 1/S for the torque (the rim of a truncated sheet of dipoles)
+TEST(periodicPoleSum, shellsConvergeToTheIndependentSum)
+{
+    const Vector3d L(5e-4, 5e-4, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(6, L, 2, false);
+    std::vector<double> forceErrors(5, 0), torqueErrors(5, 0);
+    const std::vector<int> shells{1, 2, 4, 8, 16};
+    double largestF = 0, largestT = 0;
+    for (int i = 0; i < 6; ++i)
+    {
+        Vector3d F, T;
+        convergedSum(fibers, i, L, F, T);
+        largestF = std::max(largestF, F.norm());
+        largestT = std::max(largestT, T.norm());
+        for (std::size_t s = 0; s < shells.size(); ++s)
+        {
+            const poleAction a
+            (
+                productionAction(fibers, i, L, settings(shells[s]))
+            );
+            forceErrors[s] = std::max(forceErrors[s], (a.force - F).norm());
+            torqueErrors[s] =
+                std::max(torqueErrors[s], (a.torque - T).norm());
+            if (shells[s] == 4)
+            {
+                Vector3d F4, T4;
+                squareSum(fibers, i, L, 4, -1, F4, T4);
+                EXPECT_LT((a.force - F4).norm(), 1e-12*F4.norm());
+                EXPECT_LT((a.torque - T4).norm(), 1e-12*T4.norm());
+            }
+        }
+    }
+    std::printf("periodicShells | force error | torque error\n");
+    for (std::size_t s = 0; s < shells.size(); ++s)
+    {
+        forceErrors[s] /= largestF;
+        torqueErrors[s] /= largestT;
+        std::printf("%d | %.2e | %.2e\n", shells[s], forceErrors[s],
+            torqueErrors[s]);
+    }
+    for (std::size_t s = 1; s < shells.size(); ++s)
+    {
+        EXPECT_LT(forceErrors[s], forceErrors[s - 1]);
+        EXPECT_LT(torqueErrors[s], torqueErrors[s - 1]);
+    }
+    EXPECT_GT(std::log2(forceErrors[3]/forceErrors[4]), 1.8);
+    EXPECT_GT(std::log2(torqueErrors[3]/torqueErrors[4]), 0.9);
+    EXPECT_LT(forceErrors[4], 1.2e-5);
+    EXPECT_LT(torqueErrors[4], 1e-2);
+}
+
+// The cut-off against the converged sum (errors over the largest force):
+// the copies within the radius, among the minimum images (cell list)
+// below half the box and among 8 shells above it
+TEST(periodicPoleSum, cutoffConvergesToTheIndependentSum)
+{
+    const Vector3d L(5e-4, 5e-4, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(10, L, 12, true);
+    const std::vector<double> radii{1.2*l, 1.5*l, 2*l, 2.4*l, 3*l, 4*l, 8*l};
+    std::vector<double> errors(radii.size(), 0);
+    double largest = 0;
+    for (int i = 0; i < 10; ++i)
+    {
+        Vector3d F, T;
+        convergedSum(fibers, i, L, F, T);
+        largest = std::max(largest, F.norm());
+        for (std::size_t r = 0; r < radii.size(); ++r)
+        {
+            const poleAction a
+            (
+                productionAction(fibers, i, L, settings(8, false, 1, radii[r]))
+            );
+            errors[r] = std::max(errors[r], (a.force - F).norm());
+        }
+    }
+    std::printf("cutoff/l | force error\n");
+    for (std::size_t r = 0; r < radii.size(); ++r)
+    {
+        errors[r] /= largest;
+        std::printf("%.1f | %.2e\n", radii[r]/l, errors[r]);
+    }
+    for (std::size_t r = 1; r < radii.size(); ++r)
+    {
+        EXPECT_LE(errors[r], errors[r - 1]);
+    }
+    EXPECT_LT(errors.back(), 0.1*errors.front());
+    EXPECT_LT(errors[4], 2e-2);
+    EXPECT_LT(errors.back(), 0.01);
+}
+
+// Wall reflections against the independent image sum (81 orders), with
+// the fibers' minimum images (errors over the largest force): the error
+// falls with every reflection
+TEST(periodicPoleSum, reflectionsConvergeToTheIndependentSum)
+{
+    const Vector3d L(5e-4, 5e-4, 5e-4);
+    const std::vector<magneticFiber> fibers = randomFibers(6, L, 5, true);
+    const std::vector<int> reflections{0, 1, 2, 4, 8};
+    std::vector<double> errors(reflections.size(), 0);
+    double largest = 0;
+    for (int i = 0; i < 6; ++i)
+    {
+        Vector3d F, T;
+        squareSum(fibers, i, L, 0, 40, F, T);
+        largest = std::max(largest, F.norm());
+        for (std::size_t r = 0; r < reflections.size(); ++r)
+        {
+            const poleAction a
+            (
+                productionAction(fibers, i, L, settings(0, true, reflections[r]))
+            );
+            errors[r] = std::max(errors[r], (a.force - F).norm());
+        }
+    }
+    std::printf("reflections | force error\n");
+    for (std::size_t r = 0; r < reflections.size(); ++r)
+    {
+        errors[r] /= largest;
+        std::printf("%d | %.2e\n", reflections[r], errors[r]);
+    }
+    for (std::size_t r = 1; r < reflections.size(); ++r)
+    {
+        EXPECT_LT(errors[r], errors[r - 1]);
+    }
+    EXPECT_LT(errors[1], 5e-6);
+    EXPECT_LT(errors.back(), 1e-8);
+}
