@@ -377,10 +377,8 @@ TEST(periodicPoleSum, reflectionsConvergeToTheIndependentSum)
         largest = std::max(largest, F.norm());
         for (std::size_t r = 0; r < reflections.size(); ++r)
         {
-            const poleAction a
-            (
-                productionAction(fibers, i, L, settings(0, true, reflections[r]))
-            );
+            const poleSumSettings s(settings(0, true, reflections[r]));
+            const poleAction a(productionAction(fibers, i, L, s));
             errors[r] = std::max(errors[r], (a.force - F).norm());
         }
     }
