@@ -13,7 +13,9 @@
   2. A dense random pack (volume fraction 10%, 344 fibers) under magnetic
      attraction (field along z, cut-off sums) with contacts (F_c times 4):
      no overlap deeper than the roughness over the run, no NaN, the fiber
-     count conserved.
+     count conserved, and the field turns the fibers: the mean |z.e_H|
+     rises from the first recorded frame (0.05 s) to the end (0.5 s) by
+     0.03 to 0.12 (measured 0.464 -> 0.522, a rise of 0.058).
      In both, no friction force exceeds its Coulomb limit mu |F_n| (the
      cloud re-solves with lowered friction where it would).
   3. A dense pack under strong gravity, whose contacts need sub-steps: a
@@ -40,6 +42,9 @@ from fiberfoam.jeffery import read_history  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 ROUGHNESS_OVER_D = 0.05
+# The magnetic pack's rise of mean |z.e_H| over the run: about half and
+# twice the measured 0.058
+ALIGNMENT_RISE = (0.03, 0.12)
 CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
            "frictionLaw coulomb; lubrication %s; outerGap %g; "
            "referenceVelocity %g; }")
@@ -47,7 +52,8 @@ CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
 
 def smallest_gaps(log):
     """Smallest gaps over D per step, fiber counts, and the largest
-    friction over its Coulomb limit in the run."""
+    friction over its Coulomb limit in the run. roughContact logs all
+    three every step: a run without them is an error, not a pass."""
     with open(log) as f:
         text = f.read()
     gaps = [float(g) for g in re.findall(r"smallest gap/D ([-0-9.eE+]+)",
@@ -55,7 +61,13 @@ def smallest_gaps(log):
     counts = [int(n) for n in re.findall(r"fiberCloud: (\d+) fibers", text)]
     friction = [float(r) for r in re.findall(
         r"largest friction/\(mu \|F_n\|\) ([-0-9.eE+]+)", text)]
-    return np.array(gaps), counts, max(friction) if friction else 0
+    for name, found in (("contact: ... smallest gap/D", gaps),
+                        ("fiberCloud: N fibers", counts),
+                        ("contact: largest friction/(mu |F_n|)", friction)):
+        if not found:
+            raise ValueError(f"{log}: no '{name}' line")
+    # np.max: a nan ratio fails the check, max() would skip it
+    return np.array(gaps), counts, float(np.max(friction))
 
 
 def collision_case(name):
@@ -154,8 +166,14 @@ def magnetic_pack():
     finite = all(np.all(np.isfinite(v)) for v in h.values())
     n = int(np.sum(h["t"] == h["t"][0]))
     aligned = np.abs(h["axis_z"][-n:]).mean()
+    rise = aligned - np.abs(h["axis_z"][:n]).mean()
+    turned = ALIGNMENT_RISE[0] <= rise <= ALIGNMENT_RISE[1]
+    print(f"magnetic dense pack: mean |z.e_H| rises by {rise:.3f} "
+          f"(tolerance {ALIGNMENT_RISE[0]:g} to {ALIGNMENT_RISE[1]:g}): "
+          f"{'PASS' if turned else 'FAIL'}")
     ok = (gaps.min() > -ROUGHNESS_OVER_D and finite and counts
-          and min(counts) == max(counts) and friction <= 1 + 1e-6)
+          and min(counts) == max(counts) and friction <= 1 + 1e-6
+          and turned)
     print(f"magnetic dense pack: {counts[0]} fibers throughout "
           f"{len(set(counts)) == 1}, smallest gap/D {gaps.min():.4f} "
           f"(roughness {ROUGHNESS_OVER_D}), finite {finite}, mean |z.e_H| "

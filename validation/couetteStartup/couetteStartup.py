@@ -13,9 +13,11 @@ layer is still growing.
   2. Spatial order: three meshes, time step small enough that the time
      error is far below the spatial one (order >= 1.8 required), each
      solver.
-  3. Time-step effect: three time steps on the finest mesh (order printed),
-     fiberFoam and vorticityPotentialFoam SBDF2 (RK4 sub-steps within its
-     explicit stability limit, far below its spatial error).
+  3. Time-step effect: three time steps on the finest mesh, fiberFoam
+     (backward) and vorticityPotentialFoam SBDF2 (RK4 sub-steps within its
+     explicit stability limit, far below its spatial error): both schemes
+     are second order, each order printed must be >= 1.8 (measured 2.35,
+     2.21 and 2.34, 2.21).
 
 Writes couetteStartup.png (profiles against theory) and ends with the line
 'validation couetteStartup: ... PASS|FAIL'; the exit status follows it.
@@ -157,8 +159,13 @@ def main():
     for solver in SOLVERS:
         result.check(f"{solver} max error/U", error[solver], 0.005,
                      error[solver] <= 0.005)
-        order = min(space_order[solver])
+        # np.min: a nan order fails the check, min() would skip it
+        order = float(np.min(space_order[solver]))
         result.check(f"{solver} spatial order", order, ">= 1.8",
+                     order >= 1.8)
+    for label, orders in time_order.items():
+        order = float(np.min(orders))
+        result.check(f"{label} time-step order", order, ">= 1.8",
                      order >= 1.8)
     return result.finish()
 

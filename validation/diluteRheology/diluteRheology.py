@@ -219,6 +219,12 @@ def measure(name, fiber, axis, magnetic, window, two_way=False,
     set_linear_couette(case)
     run_solver(case)
     c, eta = read_stress(case)
+    # window_mean holds the end values beyond the rows: rows that stop
+    # short of the window (a run cut off) must fail, not be extended
+    if c["t"][0] > window[0] + 1.5 * DT or c["t"][-1] < window[1]:
+        raise ValueError(f"{case}: stress.dat holds t = {c['t'][0]:g} to "
+                         f"{c['t'][-1]:g} s, not the window {window[0]:g} "
+                         f"to {window[1]:g} s")
     phi = np.pi * fiber.D**2 / 4 * L_FIBER / 1e-9
     scale = eta * c["gammaDot"] * phi
     series = [c["total_xz"] / scale,

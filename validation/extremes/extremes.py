@@ -221,6 +221,8 @@ def invariants(case, log):
     volume = np.pi / 4 * diameter**2 * length
     gravity = "buoyantGravity" in props
     v_g = abs(density - RHO) * volume * 9.81 / zeta if gravity else 0
+    # Without a field (or its torque) these lines are absent and V_m, K
+    # are 0: a missing line can only tighten the bounds, not pass a row
     magnetised = re.search(r"magnetisation M = " + number, log)
     M = float(magnetised.group(1)) if magnetised else 0
     v_m = 2 * MU0 / (4 * np.pi) * (M * np.pi * diameter**2 / 4)**2 \
@@ -238,6 +240,8 @@ def invariants(case, log):
     spin = np.sqrt(h["omega_x"]**2 + h["omega_y"]**2 + h["omega_z"]**2)
     counts = set(int(n) for n in re.findall(r"fiberCloud: (\d+) fibers",
                                             log))
+    if not counts:
+        raise ValueError("no 'fiberCloud: N fibers' line in the log")
     fluid = fluid_speeds(case).max()
     last = time_directories(case)[-1]
     U = read_internal_field(os.path.join(case, last, "U"))
@@ -251,6 +255,14 @@ def invariants(case, log):
             ("final fluid speed/max(U_ref, fibers)", final, 2)]
     gaps = log_values(log, r"smallest gap/D " + number)
     rough = re.search(r"roughness/D " + number, log)
+    contact = re.search(r"^\s+contact: (\S+)$", log, re.M)
+    if contact is None:
+        raise ValueError("no 'contact: <type>' line in the log")
+    # Without contacts fibers pass through each other by design: no
+    # overlap bound then; with them the report must be there
+    if contact.group(1) != "none" and not (gaps.size and rough):
+        raise ValueError(f"contact {contact.group(1)} without its "
+                         "'smallest gap/D ... (roughness/D ...)' lines")
     if gaps.size and rough:
         rows.append(("overlap/roughness",
                      max(-gaps.min(), 0) / float(rough.group(1)), 1))

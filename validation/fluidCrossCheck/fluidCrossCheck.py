@@ -291,14 +291,16 @@ def main():
     result = Verdict("fluidCrossCheck")
     result.check("finest max difference/U", peak[-1], 0.01,
                  peak[-1] <= 0.01)
-    order = min(l2_order + max_order)
+    # np.min: a nan order fails the check, min() would skip it
+    order = float(np.min(l2_order + max_order))
     result.check("order of the difference", order, ">= 1.8", order >= 1.8)
     result.check("fiberFoam time-step effect/difference",
                  time_error / peak[0], "< 0.1", time_error < 0.1 * peak[0])
     result.check("SBDF2 finest max difference/U", sbdf2_max, 0.01,
                  sbdf2_max <= 0.01)
-    result.check("SBDF2 order in the step", min(step_order), ">= 1.8",
-                 min(step_order) >= 1.8)
+    step_min = float(np.min(step_order))
+    result.check("SBDF2 order in the step", step_min, ">= 1.8",
+                 step_min >= 1.8)
     result.check("torque pair far-field difference/peak",
                  far_max / pair_peak, 0.01, far_max <= 0.01 * pair_peak)
     return result.finish()

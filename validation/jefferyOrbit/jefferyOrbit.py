@@ -13,7 +13,8 @@ equivalence.
      the fiber samples its own stresslet's disturbance, reported and
      checked to grow with l/dx).
   2. Time-step convergence (l/D = 10, one-way, 4^3 mesh): the error for
-     three steps, and its order.
+     three steps, and its orders, each >= 1.8 (the midpoint scheme is
+     second order; measured 2.00, 2.00).
   3. The same fibers carried by vorticityPotentialFoam, the vorticity-
      vector-potential solver (SBDF2: implicit diffusion, one step per
      deltaT), one-way and two-way coupled on the same mesh:
@@ -123,6 +124,10 @@ def main():
     for dt, e, p in zip(args.steps, errors, [None] + orders):
         print(f"{dt:8g} {e:12.3e} {'' if p is None else f'{p:7.2f}'}")
     print(f"observed order of the period error: {orders[-1]:.2f}")
+    # np.min: a nan order fails the check, min() would skip it
+    order = float(np.min(orders))
+    result.check("time-step order of the period error", order, ">= 1.8",
+                 order >= 1.8)
 
     print("\nvorticityPotentialFoam (SBDF2), 8^3 cells")
     worst_vp = 0

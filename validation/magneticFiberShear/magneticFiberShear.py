@@ -17,7 +17,11 @@ tan theta* = [K(re^2+1) + sqrt(K^2 (re^2+1)^2 - 4 gammaDot^2 re^2)]/
   each within 1% (of the period, of theta*).
   Two-way (inertia-free fiber): the locked fiber's torque goes into the
   fluid and disturbs the flow it samples; the error of theta* at K/K_c = 3
-  is printed against l/dx on three meshes.
+  is printed against l/dx on three meshes and must stay within
+  TWO_WAY_TOLERANCE: 1e-3, 1e-2, 7e-2 at l/dx = 0.4, 0.8, 1.6 (measured
+  4.3e-4, 4.0e-3, 3.5e-2: the fiber sampling its own couple's
+  disturbance; two PISO correctors on 16^3 gave 0.47), the fiber at rest
+  at the end (|omega| below 1e-2 gammaDot; measured up to 7.6e-4).
   A stiff field, K/K_c = 1e4, at K dt from 2.4 to 120 (fluid steps): the
   field torque is linearised in the fiber's rotation and the cloud
   sub-steps to K dt_sub <= 2, where the midpoint scheme's relaxation is
@@ -46,6 +50,9 @@ from fiberfoam.verdict import Verdict  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 GAMMA_DOT, L_FIBER, D_FIBER, ETA, H0 = 10.0, 1e-4, 1e-5, 0.096, 1000.0
+# Two-way theta* error allowed on each mesh (cells: tolerance), about twice
+# the measured 4.3e-4, 4.0e-3, 3.5e-2 at l/dx = 0.4, 0.8, 1.6
+TWO_WAY_TOLERANCE = {4: 1e-3, 8: 1e-2, 16: 7e-2}
 
 
 def model(ratio):
@@ -95,8 +102,14 @@ def run(name, ratio, coupling="oneWay", cells=8, end=12.0, inertia="true",
          ("controlDict", "writeInterval", end)]
         + [("caseParameters", n, cells) for n in ("nx", "ny", "nz")])
     run_solver(case)
-    h = read_history(
-        os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat"))
+    path = os.path.join(case, "postProcessing/fiberCloud/0/fiberHistory.dat")
+    h = read_history(path)
+    # The angle at the end is what is checked: a history that stops short
+    # of the end time must not be read as the end
+    if not h["t"].size or h["t"][-1] < end - 0.5 * dt:
+        raise ValueError(f"{path}: ends at t = "
+                         f"{h['t'][-1] if h['t'].size else None}, not at "
+                         f"the end time {end:g}")
     if spin:
         return h["t"], flow_gradient_angle(h), np.abs(h["omega_y"])
     return h["t"], flow_gradient_angle(h)
@@ -131,11 +144,23 @@ def main():
           " l/dx")
     print(f"{'cells':>6} {'l/dx':>6} {'theta* [deg]':>13} {'error':>9}")
     star = locked_angle(3.0)
+    two_way = []
     for cells in (4, 8, 16):
-        t, angle = run(f"twoWay{cells}", 3.0, "twoWay", cells, 6.0, "false")
+        t, angle, spin = run(f"twoWay{cells}", 3.0, "twoWay", cells, 6.0,
+                             "false", spin=True)
         line = np.mod(angle[-1], np.pi)
+        two_way.append((cells, abs(line / star - 1), spin[-1] / GAMMA_DOT))
         print(f"{cells:6d} {L_FIBER / (1e-3 / cells):6.2f} "
               f"{np.degrees(line):13.4f} {abs(line / star - 1):9.2e}")
+    for cells, error, _ in two_way:
+        tolerance = TWO_WAY_TOLERANCE[cells]
+        result.check(f"two-way theta* error at l/dx "
+                     f"{L_FIBER / (1e-3 / cells):.2g}", error, tolerance,
+                     error <= tolerance)
+    # np.max: a nan fails the check, max() would skip it
+    two_way_spin = float(np.max([w for _, _, w in two_way]))
+    result.check("two-way |omega|/gammaDot at the end", two_way_spin, 1e-2,
+                 two_way_spin < 1e-2)
 
     print("\nstiff field, K/K_c = 1e4, one-way: locked angle and spin at the"
           " end against K dt")

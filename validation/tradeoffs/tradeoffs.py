@@ -278,6 +278,15 @@ def main():
     with ThreadPoolExecutor(max_workers=2) as pool:
         cases = dict(zip([n for n, _ in jobs],
                          pool.map(lambda j: run(*j, args.reuse), jobs)))
+    stop = stopped(cases["reference"])
+    if stop:
+        # Every row is measured against the reference: a reference cut
+        # short would make the rows' errors meaningless, so no verdict
+        # may pass on it
+        print(f"reference: {stop}")
+        verdict = Verdict("tradeoffs")
+        verdict.check("reference run stopped", 1, 0, False)
+        return verdict.finish()
     ref = measures(cases["reference"])
     print(f"reference: <p_z^2> {ref['orientation']:.4f}, chained "
           f"{ref['chains']:.3f}, sigma_xz {ref['stress']:.4g} Pa, "

@@ -21,9 +21,13 @@ both runs both walls measure the bulk's viscosity within twice their
 combined error bars and the shift the contacts' pair imbalance gives them
 (printed: a pair's forces use each partner's velocity of the step before,
 so they are not exactly opposite, and the walls miss their net force).
+A log without the contacts' net pair force after t = 3 s, though its
+contact reports show touching pairs (or show no report at all), is an
+error naming the log, not an imbalance of zero.
 """
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -78,16 +82,36 @@ def pair_imbalance(case, eta, gamma_dot, area):
     """The mean net x-force of the fibers' pair contacts after START, over
     eta gammaDot A: momentum the suspension gains from no wall (the
     contacts take the partner's velocity of the step before, so a pair's
-    forces are not exactly opposite), which shifts the walls' measures."""
-    t, forces = 0.0, []
-    with open(os.path.join(case, "log.fiberFoam")) as f:
+    forces are not exactly opposite), which shifts the walls' measures.
+    The contacts log the net force at every step where pair forces act
+    and report their touching pairs every step: no net force line after
+    START is an error unless the reports there show no touching pair."""
+    path = os.path.join(case, "log.fiberFoam")
+    t, forces, reports, touching = 0.0, [], 0, 0
+    with open(path) as f:
         for line in f:
             if line.startswith("Time = "):
                 t = float(line.split()[2])
-            elif line.startswith("contact: net pair force (") and t >= START:
+            elif t < START:
+                continue
+            elif line.startswith("contact: net pair force ("):
                 forces.append(float(line.split("(")[1].split()[0]))
+            elif line.startswith("contact: F_c "):
+                found = re.search(r" N, (\d+) touching pairs", line)
+                if not found:
+                    raise ValueError(f"{path}: a contact report without "
+                                     f"its touching pairs: {line.strip()}")
+                reports += 1
+                touching += int(found.group(1))
     if not forces:
-        return 0.0
+        if reports and not touching:
+            # No pair touched after START: no pair force to be imbalanced
+            return 0.0
+        raise ValueError(
+            f"{path}: no 'contact: net pair force' line after t = "
+            f"{START:g} s, " + (f"though the contact reports count "
+                                f"{touching} touching pairs" if reports
+                                else "nor any 'contact: F_c' report"))
     return abs(np.mean(forces)) / (eta * gamma_dot * area)
 
 

@@ -6,7 +6,8 @@ the momentum balance, the profile through the force, and (after
 Writes forcedBox.png. With --check (the tutorial's test) it exits non-zero
 unless what is still to come of the y-flux is the slowest mode's decay
 within 5%, and, after -compare, the difference to fiberFoam stays below
-2% of U.
+2% of U. A log without a flux line for every step, or a compare/ that
+lacks one of the run's times, is an error, not a pass.
 """
 
 import os
@@ -22,13 +23,17 @@ from fiberfoam.foamFields import (  # noqa: E402
 
 
 def log_history(path):
-    """Times and fluxes (x, y) from the solver log."""
+    """Times and fluxes (x, y) from the solver log, one flux line a
+    step."""
     with open(path) as f:
         text = f.read()
     times = [float(t) for t in re.findall(r"^Time = (\S+)", text, re.M)]
     flux = np.array(re.findall(
         r"flux per width \(x, y\) = \(([-+0-9.eE]+) ([-+0-9.eE]+)\)",
         text), dtype=float)
+    if not times or len(flux) != len(times):
+        raise ValueError(f"{path}: {len(flux)} 'flux per width (x, y)' "
+                         f"lines for {len(times)} 'Time =' lines")
     return np.array(times), flux
 
 
@@ -63,7 +68,18 @@ def main():
     line = line[np.argsort(centres[line, 2])]
     times = time_directories(".")
 
-    compare = os.path.isdir(os.path.join("compare", times[-1]))
+    compare = os.path.isdir("compare")
+    if compare:
+        missing = [name for name in times if not os.path.isfile(
+            os.path.join("compare", name, "U"))]
+        if missing:
+            raise FileNotFoundError(
+                "compare/ (./Allrun -compare) has no U at t = "
+                + ", ".join(missing))
+    elif check:
+        # Legitimate: the comparison is what -compare adds
+        print("no compare/: the difference to fiberFoam is not checked "
+              "(./Allrun -compare runs it)")
     if compare:
         print("max |U_vorticityPotentialFoam - U_fiberFoam| / U:")
         for name in times:
