@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactLaws.H"
+#include "magneticCharges.H"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,19 @@ namespace
 
 const double A0 = 3*M_PI*std::sqrt(2.0)/8;
 const double A1 = 207*M_PI*std::sqrt(2.0)/160;
-const double mu0 = 4e-7*M_PI;
+
+// Resistance of two parallel cylinders (or a cylinder and a wall) of
+// reduced radius R over a facing length at gap h
+double parallelResistance
+(
+    const double eta,
+    const double h,
+    const double R,
+    const double facing
+)
+{
+    return facing*eta*(A0 + A1*h/R)*std::pow(h/R, -1.5);
+}
 
 } // End anonymous namespace
 
@@ -63,7 +76,7 @@ double fiberCore::contactLaws::forceScale
     (
         1.5*M_PI*eta*meanLength*relativeSpeed
       + 0.5*rho*meanDiameter*meanLength*perpendicularSpeed*perpendicularSpeed
-      + mu0/(4*M_PI)*(M_PI*M_PI/16)*magnetisation*magnetisation
+      + magneticCharges::mu0/(4*M_PI)*(M_PI*M_PI/16)*magnetisation*magnetisation
        *meanDiameter*meanDiameter,
         load
     );
@@ -115,9 +128,7 @@ double fiberCore::contactLaws::lubricationResistance
     }
     crossed = sinAlpha > 0
         ? crossed/(h*sinAlpha) : std::numeric_limits<double>::infinity();
-    const double parallel =
-        overlap*eta*(A0 + A1*h/R)*std::pow(h/R, -1.5);
-    return std::min(crossed, parallel);
+    return std::min(crossed, parallelResistance(eta, h, R, overlap));
 }
 
 
@@ -136,8 +147,7 @@ double fiberCore::contactLaws::wallLubricationResistance
     }
     const double R = law == lubrication::reynolds ? 4*a : 2*a;
     const double cap = 6*M_PI*eta*a*a/h;
-    const double parallel = facing*eta*(A0 + A1*h/R)*std::pow(h/R, -1.5);
-    return std::min(cap, parallel);
+    return std::min(cap, parallelResistance(eta, h, R, facing));
 }
 
 

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <stdexcept>
 
 using fiberCore::coxEquivalence;
@@ -93,4 +96,48 @@ TEST(coxEquivalence, valuesAndRange)
     );
     EXPECT_THROW(coxEquivalence::spheroidAspectRatio(2.9), std::domain_error);
     EXPECT_THROW(coxEquivalence::spheroidAspectRatio(1.65), std::domain_error);
+}
+
+// What Cox's equivalence costs in drag: the equivalent spheroid (semi-
+// axis a = l/2, aspect ratio from coxEquivalence) against a cylinder of
+// the same length and aspect ratio p = l/D, from Tirado and Garcia de la
+// Torre's fits for cylinders (2 <= p <= 30): F_par = 2 pi eta l v/(ln p
+// + nu_par), F_perp = 4 pi eta l v/(ln p + nu_perp), T = pi eta l^3
+// omega/(3 (ln p + delta)) about an axis across the cylinder
+TEST(coxEquivalence, dragAgainstACylinder)
+{
+    // The README's table: along, across, rotation at each l/D
+    const std::map<double, std::array<double, 3>> quoted
+    {
+        {3, {0.769, 0.818, 0.508}}, {5, {0.863, 0.894, 0.637}},
+        {10, {0.943, 0.959, 0.756}}, {20, {0.989, 0.997, 0.834}},
+        {30, {1.007, 1.012, 0.866}}
+    };
+    const double l = 1;
+    double lastRotation = 0;
+    std::printf("l/D | translation along | across | rotation across "
+        "(spheroid over cylinder)\n");
+    for (const double p : {3.0, 5.0, 10.0, 20.0, 30.0})
+    {
+        const double re = coxEquivalence::spheroidAspectRatio(p);
+        const spheroidResistance r(spheroidResistance::fromAspectRatio(re));
+        const double a = 0.5*l, lp = std::log(p);
+        const double nuPar = -0.207 + 0.980/p - 0.133/(p*p);
+        const double nuPerp = 0.839 + 0.185/p + 0.233/(p*p);
+        const double delta = -0.662 + 0.917/p - 0.050/(p*p);
+        const double par = 6*M_PI*a*r.XA()/(2*M_PI*l/(lp + nuPar));
+        const double perp = 6*M_PI*a*r.YA()/(4*M_PI*l/(lp + nuPerp));
+        const double rot =
+            8*M_PI*a*a*a*r.YC()/(M_PI*l*l*l/(3*(lp + delta)));
+        std::printf("%g | %.3f | %.3f | %.3f\n", p, par, perp, rot);
+        const std::array<double, 3>& q = quoted.at(p);
+        EXPECT_NEAR(par, q[0], 6e-4) << "l/D " << p;
+        EXPECT_NEAR(perp, q[1], 6e-4) << "l/D " << p;
+        EXPECT_NEAR(rot, q[2], 6e-4) << "l/D " << p;
+        // The spheroid turns more easily than the cylinder, less so the
+        // longer it is
+        EXPECT_LT(rot, 1);
+        EXPECT_GT(rot, lastRotation);
+        lastRotation = rot;
+    }
 }

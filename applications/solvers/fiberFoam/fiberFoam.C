@@ -36,6 +36,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "logPrecision.H"
 #include "singlePhaseTransportModel.H"
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
@@ -157,6 +158,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    readableLog();
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
@@ -182,6 +184,7 @@ int main(int argc, char *argv[])
         #include "setDeltaT.H"
 
         ++runTime;
+        readableLog();
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 

@@ -78,17 +78,20 @@ const auto stepLimit = [&controls](const word& key, const scalar byDefault)
     }
     return value;
 };
+const Enum<vorticityPotential::timeScheme> timeSchemeNames
+({
+    { vorticityPotential::timeScheme::RK4, "RK4" },
+    { vorticityPotential::timeScheme::SBDF2, "SBDF2" },
+});
 const word schemeName(controls.getOrDefault<word>("timeScheme", "RK4"));
-if (schemeName != "RK4" && schemeName != "SBDF2")
+if (!timeSchemeNames.found(schemeName))
 {
     FatalIOErrorInFunction(controls)
         << "timeScheme " << schemeName << ": choose RK4 (explicit Runge-"
         << "Kutta, step limited by diffusion) or SBDF2 (implicit diffusion"
         << " and wall vorticity, second order)" << exit(FatalIOError);
 }
-const vorticityPotential::timeScheme scheme = schemeName == "RK4"
-    ? vorticityPotential::timeScheme::RK4
-    : vorticityPotential::timeScheme::SBDF2;
+const vorticityPotential::timeScheme scheme = timeSchemeNames[schemeName];
 const scalar maxDiffusionNumber = stepLimit("maxDiffusionNumber", 0.5);
 const scalar maxCourant = stepLimit("maxCourant", 0.5);
 if

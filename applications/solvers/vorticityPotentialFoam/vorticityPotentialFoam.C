@@ -42,6 +42,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "logPrecision.H"
 #include "boxFlowMap.H"
 #include "vorticityPotentialFlow.H"
 #include "eigenConversion.H"
@@ -135,6 +136,7 @@ int main(int argc, char *argv[])
 
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    readableLog();
     #include "createMesh.H"
     #include "createFields.H"
 
@@ -169,6 +171,7 @@ int main(int argc, char *argv[])
 
     while (runTime.loop())
     {
+        readableLog();
         if (fibers.valid())
         {
             fibers->evolve();

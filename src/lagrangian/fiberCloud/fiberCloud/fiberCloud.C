@@ -18,6 +18,7 @@ License
 #include "sceneEstimates.H"
 #include "dictionaryKeys.H"
 #include "submodelLaws.H"
+#include "logPrecision.H"
 
 #include <algorithm>
 #include <array>
@@ -42,10 +43,14 @@ namespace
 // Ranges the validation cases cover; outside them the start-up warns
 const Foam::scalar maxValidatedReynolds = 0.1;
 const Foam::scalar maxValidatedStokes = 1e-3;
-// Two-way, a pulled fiber's drag is low by about 9 % per unit of l/dx, 5 %
-// at 0.5 (validation/pulledFiber); with the stresslet to the fluid, a
-// Jeffery period within 1 % up to 0.8 (validation/jefferyOrbit)
+// Two-way, a pulled fiber samples its own disturbance and moves too fast
+// by 0.17 to 0.69 times l/dx (along its axis at a cell vertex to across it
+// at a cell centre; validation/pulledFiber), 9 to 32 % at 0.5; with the
+// stresslet to the fluid, a Jeffery period within 1 % up to 0.8
+// (validation/jefferyOrbit)
 const Foam::scalar maxLengthOverCellForDrag = 0.5;
+const Foam::scalar leastSelfInducedErrorPerLengthOverCell = 0.17;
+const Foam::scalar mostSelfInducedErrorPerLengthOverCell = 0.69;
 const Foam::scalar maxValidatedLengthOverCellStresslet = 0.8;
 const Foam::scalar maxValidatedVolumeFraction = 0.01;
 const Foam::scalar maxValidatedNumberDensity = 1;
@@ -399,14 +404,23 @@ void Foam::fiberCloud::printScene() const
     warnAbove("Stokes number", St, maxValidatedStokes);
     if (coupling_->type() != "oneWay")
     {
-        if (length_/cell > maxLengthOverCellForDrag)
+        const scalar lOverDx = length_/cell;
+        const scalar least = leastSelfInducedErrorPerLengthOverCell;
+        const scalar most = mostSelfInducedErrorPerLengthOverCell;
+        Info<< "    two-way: a fiber samples its own disturbance; pulled,"
+            << " it moves " << 100*least*lOverDx << " to "
+            << 100*most*lOverDx
+            << " % too fast at l/dx = " << lOverDx
+            << " (validation/pulledFiber)" << endl;
+        if (lOverDx > maxLengthOverCellForDrag)
         {
             WarningInFunction
-                << "l/dx = " << length_/cell << " exceeds "
-                << maxLengthOverCellForDrag << ": two-way coupled, a fiber"
-                << " samples its own disturbance and its drag is low by"
-                << " about 9 % per unit of l/dx (validation/pulledFiber);"
-                << " fewer cells (lower nx, ny, nz) lower it" << endl;
+                << "l/dx = " << lOverDx << " exceeds "
+                << maxLengthOverCellForDrag << ": two-way coupled, a pulled"
+                << " fiber samples its own disturbance and moves "
+                << least << " to " << most << " times l/dx"
+                << " too fast (validation/pulledFiber); fewer cells (lower"
+                << " nx, ny, nz) lower it" << endl;
         }
         if (coupling_->takesStresslet())
         {
@@ -1039,8 +1053,10 @@ void Foam::fiberCloud::evolve()
     times_.report(Info);
     Info<< "fiberCloud: " << N << " fibers, mean |U| "
         << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << ", took "
-        << took << " s" << nl
-        << "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "
+        << took << " s" << endl;
+    // The momentum balance is checked to round-off
+    const fullPrecisionLog balance;
+    Info<< "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "
         << torqueOnFibers_ << "; to fluid " << coupling_->forceToFluid()
         << " " << coupling_->torqueToFluid() << "; held drag rate K dt up to "
         << gMax(coupling_->dragRate().field())*dt << endl;
