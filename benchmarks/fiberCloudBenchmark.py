@@ -36,7 +36,9 @@ CONTACT = ("{ type roughContact; roughness 1e-7; friction 0.3; "
 
 
 def run(name, cells, steps, number, coupling, contact="{ type none; }",
-        side=1e-3):
+        side=1e-3, extra=()):
+    """Run the scene; the cloud's time over the steps after the first, the
+    whole time over them, and the last step's sub-steps."""
     entries = [
         ("caseParameters", "Lx", side), ("caseParameters", "Ly", side),
         ("caseParameters", "Lz", side),
@@ -53,7 +55,7 @@ def run(name, cells, steps, number, coupling, contact="{ type none; }",
         (PROPERTIES, "history/fibers", "(0)"),
         (PROPERTIES, "initialFibers",
          f"{{ type {'random' if number else 'none'}; number {number}; "
-         "seed 1; }")]
+         "seed 1; }")] + list(extra)
     case = make_case(TEMPLATE, os.path.join(HERE, "runs", name), entries)
     run_solver(case)
     with open(os.path.join(case, "log.fiberFoam")) as f:

@@ -72,40 +72,6 @@ std::array<fiberCore::magneticPole, 2> fiberCore::magneticCharges::poles
 }
 
 
-Eigen::Vector3d fiberCore::magneticCharges::coulomb
-(
-    const magneticPole& a,
-    const magneticPole& b,
-    const double radius
-)
-{
-    const Eigen::Vector3d r = a.position - b.position;
-    const double d = r.norm();
-    const double c = mu0/(4*M_PI)*a.charge*b.charge;
-    if (d >= 2*radius)
-    {
-        return c/(d*d*d)*r;
-    }
-    // Overlapping balls: the force of the interaction energy
-    // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r
-    const double x = d/radius;
-    return c/(radius*radius*radius)*(1 - 9*x/16 + x*x*x/32)*r;
-}
-
-
-double fiberCore::magneticCharges::pairStiffness
-(
-    const magneticPole& a,
-    const magneticPole& b,
-    const double radius
-)
-{
-    const double d = (a.position - b.position).norm();
-    const double c = mu0/(4*M_PI)*std::abs(a.charge*b.charge);
-    return d >= 2*radius ? 2*c/(d*d*d) : c/(radius*radius*radius);
-}
-
-
 void fiberCore::magneticCharges::addWallImages
 (
     const magneticPole& p,

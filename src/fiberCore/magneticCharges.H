@@ -45,6 +45,8 @@ SourceFiles
 
 #include <Eigen/Dense>
 
+#include <cmath>
+
 #include <array>
 #include <vector>
 
@@ -94,7 +96,8 @@ struct magneticCharges
     //  end are a diameter apart): Coulomb's law for balls apart, |r| >= 2R;
     //  for overlapping balls the force of their interaction energy, finite,
     //  continuous with its slope at 2R and zero at r = 0
-    static Eigen::Vector3d coulomb
+    //  (inline: summed over every pole pair)
+    static inline Eigen::Vector3d coulomb
     (
         const magneticPole& a,
         const magneticPole& b,
@@ -104,7 +107,7 @@ struct magneticCharges
     //- Bound on the Jacobian of coulomb(a, b, radius) in r:
     //  (mu0/4 pi)|q_a q_b| times 2/|r|^3 for balls apart, 1/R^3 where they
     //  overlap (its largest value, at r = 0)
-    static double pairStiffness
+    static inline double pairStiffness
     (
         const magneticPole& a,
         const magneticPole& b,
@@ -165,6 +168,42 @@ struct magneticCharges
 
 
 } // End namespace fiberCore
+
+
+// * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * * //
+
+inline Eigen::Vector3d fiberCore::magneticCharges::coulomb
+(
+    const magneticPole& a,
+    const magneticPole& b,
+    const double radius
+)
+{
+    const Eigen::Vector3d r = a.position - b.position;
+    const double d = r.norm();
+    const double c = mu0/(4*M_PI)*a.charge*b.charge;
+    if (d >= 2*radius)
+    {
+        return c/(d*d*d)*r;
+    }
+    // Overlapping balls: the force of the interaction energy
+    // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r
+    const double x = d/radius;
+    return c/(radius*radius*radius)*(1 - 9*x/16 + x*x*x/32)*r;
+}
+
+
+inline double fiberCore::magneticCharges::pairStiffness
+(
+    const magneticPole& a,
+    const magneticPole& b,
+    const double radius
+)
+{
+    const double d = (a.position - b.position).norm();
+    const double c = mu0/(4*M_PI)*std::abs(a.charge*b.charge);
+    return d >= 2*radius ? 2*c/(d*d*d) : c/(radius*radius*radius);
+}
 
 #endif
 

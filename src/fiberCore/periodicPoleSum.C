@@ -97,7 +97,12 @@ void fiberCore::periodicPoleSum::addSources
     poleAction& action
 ) const
 {
+    // Summed in locals, which the compiler keeps in registers
     const double radius = 0.5*f.diameter;
+    vector3 F(vector3::Zero()), T(vector3::Zero());
+    tensor3 W(tensor3::Zero());
+    std::array<vector3, 2> walls{vector3::Zero(), vector3::Zero()};
+    double stiffness = action.stiffness;
     for (const chargeSource& b : sources)
     {
         const magneticPole charge{c + b.pole.position, b.pole.charge};
@@ -106,27 +111,31 @@ void fiberCore::periodicPoleSum::addSources
         {
             const vector3 Fab(magneticCharges::coulomb(a, charge, radius));
             Fb += Fab;
-            action.torque += (a.position - f.centre).cross(Fab);
-            action.stiffness = std::max
+            T += (a.position - f.centre).cross(Fab);
+            stiffness = std::max
             (
-                action.stiffness,
-                magneticCharges::pairStiffness(a, charge, radius)
+                stiffness, magneticCharges::pairStiffness(a, charge, radius)
             );
         }
-        action.force += Fb;
+        F += Fb;
         const double z = charge.position(2);
         if (z < zMin() || z > zMax())
         {
-            action.wallForces[z > zMax()] += Fb;
+            walls[z > zMax()] += Fb;
             const double wall = z > zMax() ? zMax() : zMin();
-            action.stress +=
-                pairVirial(vector3(0, 0, f.centre(2) - wall), Fb);
+            W += pairVirial(vector3(0, 0, f.centre(2) - wall), Fb);
         }
         else
         {
-            action.stress += pairVirial(0.5*(f.centre - c - b.owner), Fb);
+            W += pairVirial(0.5*(f.centre - c - b.owner), Fb);
         }
     }
+    action.force += F;
+    action.torque += T;
+    action.stress += W;
+    action.wallForces[0] += walls[0];
+    action.wallForces[1] += walls[1];
+    action.stiffness = stiffness;
 }
 
 

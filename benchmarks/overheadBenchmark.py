@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""Benchmark: fiberFoam without fibers against pimpleFoam.
+
+The shear box (tests/cases/fiberBox's fluid, default 32^3 cells, linear
+Couette start) run by pimpleFoam, by fiberFoam without a cloud (no
+constant/fiberCloudProperties: the same algorithm) and by fiberFoam with
+a cloud of no fibers (initialFibers none: the cloud's per-step work on an
+empty cloud), interleaved round by round. Prints each one's wall-clock
+seconds per step (its mean over the steps after the first; the median
+over the rounds) and the ratios to pimpleFoam.
+
+A benchmark, not a test: it prints figures and passes no verdict.
+
+Usage: benchmarks/overheadBenchmark.py [--cells 32] [--steps 30]
+           [--rounds 3]
+"""
+
+import argparse
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from dpmComparisonBenchmark import step_times  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_solver, set_linear_couette)
+
+TEMPLATE = os.path.join(os.environ["FIBERFOAM_DIR"], "tests/cases/fiberBox")
+RUNS = {
+    "pimpleFoam": ("pimpleFoam", True),
+    "fiberFoam, no cloud": ("fiberFoam", True),
+    "fiberFoam, cloud of no fibers": ("fiberFoam", False),
+}
+
+
+def seconds_per_step(name, solver, without_cloud, cells, steps):
+    entries = [("caseParameters", n, cells) for n in ("nx", "ny", "nz")] \
+        + [("controlDict", "endTime", steps * 0.005),
+           ("controlDict", "writeInterval", 1000)]
+    if not without_cloud:
+        entries.append(("constant/fiberCloudProperties", "initialFibers",
+                        "{ type none; }"))
+    case = make_case(
+        TEMPLATE, os.path.join(HERE, "runs", name), entries,
+        skip=("fiberCloudProperties", "fiberPositions")
+        if without_cloud else ())
+    set_linear_couette(case)
+    run_solver(case, solver)
+    with open(os.path.join(case, "log." + solver)) as f:
+        return np.mean(step_times(f.read()))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--cells", type=int, default=32)
+    parser.add_argument("--steps", type=int, default=30)
+    parser.add_argument("--rounds", type=int, default=3)
+    args = parser.parse_args()
+    times = {name: [] for name in RUNS}
+    for _ in range(args.rounds):
+        for k, (name, (solver, without_cloud)) in enumerate(RUNS.items()):
+            times[name].append(seconds_per_step(
+                f"overhead{k}", solver, without_cloud, args.cells,
+                args.steps))
+    reference = np.median(times["pimpleFoam"])
+    print(f"{args.cells}^3 cells, {args.steps} steps, {args.rounds} rounds")
+    print(f"{'run':>30} {'s/step':>9} {'/ pimpleFoam':>13} {'rounds':>24}")
+    for name, values in times.items():
+        print(f"{name:>30} {np.median(values):9.4f} "
+              f"{np.median(values) / reference:13.3f} "
+              + " ".join(f"{v:.4f}" for v in values))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
