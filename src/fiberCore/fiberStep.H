@@ -16,7 +16,9 @@ Description
     - Orientation: the axis-dependent laws at the old axis, linearised in
       the turn over the whole step (Euler: first order, L-stable), or at
       the axis half a step on, about the old axis and then again about the
-      axis this predicts (midpoint: second order, A-stable).
+      axis this predicts (midpoint: second order, A-stable). The laws
+      that depend on other fibers (contacts, pole forces) take their old
+      state whatever the scheme: there the step is first order.
     - Friction: where it would exceed its Coulomb limit, scaled by the
       largest factor that keeps it within (bisection).
     - Walls without contacts (stoppingWalls): a normal force at each end

@@ -10,7 +10,8 @@ equations; per period it drifts by
 
   - the integrator: without particle inertia the drift must fall with the
     step at second order or faster (measured: about third, 8x per halving);
-  - the Euler orientation scheme (laws at the new axis, first order):
+  - the Euler orientation scheme (laws at the old axis, the field torque
+    linearised to the new one; first order):
     without inertia its drift must fall at first order (0.8 to 1.3), far
     above the midpoint's;
   - particle inertia, a physical drift towards tumbling (C grows): the

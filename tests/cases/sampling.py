@@ -9,13 +9,15 @@
    unchanged by the inversion through the fiber's centre, which turns
    the force around but not a rotation, and the flow is linear in the
    force), so any rotation is the fiber sampling the gradient of its own
-   disturbance. `lattice` samples with the deposition's own weights (the
-   adjoint of the force's spreading, against which the gradient of the
-   response cancels on a uniform periodic lattice); `interpolation`
-   (cellPoint) does not. Measured at three places in a cell, |omega| l/|v|
-   must stay below 1.5e-3 with `lattice` and below 1e-2 with
-   `interpolation`; the script prints both (lattice: up to 9e-4,
-   interpolation: up to 7e-3, 3 to 7 times more).
+   disturbance (off mid-gap the walls turn it too). `lattice` samples
+   with the deposition's own weights (the adjoint of the force's
+   spreading, against which the gradient of the response cancels on a
+   uniform periodic lattice); `interpolation` (cellPoint) does not.
+   Measured at three places across a cell (two on a vertex plane in z,
+   one on a cell-centre plane: 9 cells across the gap), |omega| l/|v|
+   must stay below 6e-4 with `lattice` and below 1e-2 with
+   `interpolation`; the script prints both (lattice: up to 3.3e-4,
+   interpolation: up to 4.3e-3, 3 to 13 times more).
 """
 
 import os
@@ -52,17 +54,23 @@ def couette_trajectories(sampling):
 
 
 def self_rotation(sampling, offset):
-    """Largest |omega| l/|v| after the first five steps."""
-    name = f"samplingSettling_{sampling}_{offset[0]}"
+    """Largest |omega| l/|v| after the first five steps, the fiber at
+    mid-gap at the offset (x, y) within its cell, on a cell vertex plane
+    in z (8 cells across the gap) or a cell centre plane (9)."""
+    x, y, centre_plane = offset
+    cells = 9 if centre_plane else 8
+    name = f"samplingSettling_{sampling}_{x}"
     case = make_case(
         os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
         [(PROPERTIES, "coupling/type", "twoWay"),
          (PROPERTIES, "sampling", SAMPLINGS[sampling]),
          (PROPERTIES, "bodyForce/g", "(0 0 -50)"),
          ("caseParameters", "Uwall", 0),
+         ("caseParameters", "nz", cells),
+         ("caseParameters", "Lz", cells * DX),
          ("controlDict", "endTime", 0.1),
          ("controlDict", "writeInterval", 0.1)])
-    centre = [DX * (4 + o - 0.5) for o in offset]
+    centre = [DX * (4 + x - 0.5), DX * (4 + y - 0.5), 0.5 * cells * DX]
     write_fiber_positions(case, [(centre, (1, 0, 1))])
     run_solver(case)
     h = read_history(os.path.join(case, HISTORY))
@@ -80,8 +88,10 @@ def main():
     print(f"linear Couette: trajectories differ by {difference:.2e} m "
           f"(tolerance 1e-12 m): {'PASS' if ok else 'FAIL'}")
 
-    offsets = ((0.5, 0.5, 0.5), (0.3, 0.45, 0.7), (0.1, 0.8, 0.25))
-    for sampling, tolerance in (("lattice", 1.5e-3),
+    # At mid-gap (the walls' part of the rotation vanishes there), at three
+    # places across the cell
+    offsets = ((0.5, 0.5, False), (0.3, 0.45, False), (0.1, 0.8, True))
+    for sampling, tolerance in (("lattice", 6e-4),
                                 ("interpolation", 1e-2)):
         rotations = [self_rotation(sampling, o) for o in offsets]
         ok = max(rotations) < tolerance

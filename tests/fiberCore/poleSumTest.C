@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -46,7 +47,8 @@ std::vector<charge> chargesOf(const magneticFiber& f)
 }
 
 // n fibers at random in the box, their poles (and their periodic copies')
-// at least 2 D apart, so that Coulomb's law holds between every pair
+// at least 2 D apart and 2 D from the walls, so that Coulomb's law holds
+// between every pair of charges and images
 std::vector<magneticFiber> randomFibers
 (
     const int n,
@@ -68,6 +70,10 @@ std::vector<magneticFiber> randomFibers
             alongField ? ez : Vector3d(z.normalized()), l, D
         };
         bool apart = true;
+        for (const charge& a : chargesOf(f))
+        {
+            apart = apart && a.x(2) > 2*D && a.x(2) < L(2) - 2*D;
+        }
         for (const magneticFiber& g : fibers)
         {
             for (const charge& a : chargesOf(f))
@@ -177,9 +183,9 @@ void squareSum
 }
 
 // The converged sum without walls: square sums of 64 and 128 copies per
-// side extrapolated by their tails, 1/N^2 for the force (dipole-dipole,
-// 1/r^4 over the plane) and 1/N for the torque (dipole in a dipole's
-// field, 1/r^3)
+// side extrapolated by their tails, 1/N^3 for the force and 1/N for the
+// torque (a dipole in the field of a truncated sheet of dipoles, whose rim
+// leaves 1/N)
 void convergedSum
 (
     const std::vector<magneticFiber>& fibers,
@@ -192,8 +198,38 @@ void convergedSum
     Vector3d F1, T1, F2, T2;
     squareSum(fibers, i, L, 64, -1, F1, T1);
     squareSum(fibers, i, L, 128, -1, F2, T2);
-    F = (4*F2 - F1)/3;
+    F = (8*F2 - F1)/7;
     T = 2*T2 - T1;
+}
+
+// Configurations each test runs through
+const std::vector<unsigned> seeds{1, 2, 3, 4, 5, 6, 7, 8};
+
+// Over the seeds, per setting: the largest error and the median one
+void tabulate
+(
+    const char* title,
+    const std::vector<double>& settings,
+    const std::vector<std::vector<double>>& errors,
+    std::vector<double>& largest,
+    std::vector<double>& median
+)
+{
+    std::printf("%s | largest over %zu configurations | median\n", title,
+        errors.size());
+    for (std::size_t k = 0; k < settings.size(); ++k)
+    {
+        std::vector<double> e;
+        for (const std::vector<double>& seed : errors)
+        {
+            e.push_back(seed[k]);
+        }
+        std::sort(e.begin(), e.end());
+        largest.push_back(e.back());
+        median.push_back(0.5*(e[(e.size() - 1)/2] + e[e.size()/2]));
+        std::printf("%g | %.2e | %.2e\n", settings[k], largest.back(),
+            median.back());
+    }
 }
 
 } // End anonymous namespace
@@ -268,130 +304,149 @@ TEST(periodicPoleSum, wallImagesPullFibersToTheWalls)
 }
 
 // periodicShells against the converged sum, for random axes (errors over
-// the largest force and torque): the shell sum is the independent square
-// sum of as many copies, and its error falls as 1/S^2 for the force and
-// 1/S for the torque (the rim of a truncated sheet of dipoles)
+// the largest force and torque of the configuration): the shell sum is
+// the independent square sum of as many copies, and its error falls as
+// 1/S^3 for the force and 1/S for the torque
 TEST(periodicPoleSum, shellsConvergeToTheIndependentSum)
 {
     const Vector3d L(5e-4, 5e-4, 1e-3);
-    const std::vector<magneticFiber> fibers = randomFibers(6, L, 2, false);
-    std::vector<double> forceErrors(5, 0), torqueErrors(5, 0);
-    const std::vector<int> shells{1, 2, 4, 8, 16};
-    double largestF = 0, largestT = 0;
-    for (int i = 0; i < 6; ++i)
+    const std::vector<double> shells{1, 2, 4, 8, 16};
+    std::vector<std::vector<double>> forceErrors, torqueErrors;
+    for (const unsigned seed : seeds)
     {
-        Vector3d F, T;
-        convergedSum(fibers, i, L, F, T);
-        largestF = std::max(largestF, F.norm());
-        largestT = std::max(largestT, T.norm());
-        for (std::size_t s = 0; s < shells.size(); ++s)
+        const std::vector<magneticFiber> fibers =
+            randomFibers(6, L, seed, false);
+        std::vector<double> Fe(shells.size(), 0), Te(shells.size(), 0);
+        double largestF = 0, largestT = 0;
+        for (int i = 0; i < 6; ++i)
         {
-            const poleAction a
-            (
-                productionAction(fibers, i, L, settings(shells[s]))
-            );
-            forceErrors[s] = std::max(forceErrors[s], (a.force - F).norm());
-            torqueErrors[s] =
-                std::max(torqueErrors[s], (a.torque - T).norm());
-            if (shells[s] == 4)
+            Vector3d F, T;
+            convergedSum(fibers, i, L, F, T);
+            largestF = std::max(largestF, F.norm());
+            largestT = std::max(largestT, T.norm());
+            for (std::size_t s = 0; s < shells.size(); ++s)
             {
-                Vector3d F4, T4;
-                squareSum(fibers, i, L, 4, -1, F4, T4);
-                EXPECT_LT((a.force - F4).norm(), 1e-12*F4.norm());
-                EXPECT_LT((a.torque - T4).norm(), 1e-12*T4.norm());
+                const poleAction a
+                (
+                    productionAction(fibers, i, L, settings(int(shells[s])))
+                );
+                Fe[s] = std::max(Fe[s], (a.force - F).norm());
+                Te[s] = std::max(Te[s], (a.torque - T).norm());
+                if (shells[s] == 4)
+                {
+                    Vector3d F4, T4;
+                    squareSum(fibers, i, L, 4, -1, F4, T4);
+                    EXPECT_LT((a.force - F4).norm(), 1e-12*F4.norm());
+                    EXPECT_LT((a.torque - T4).norm(), 1e-12*T4.norm());
+                }
             }
         }
+        for (std::size_t s = 0; s < shells.size(); ++s)
+        {
+            Fe[s] /= largestF;
+            Te[s] /= largestT;
+        }
+        // Third order for the force, first for the torque, on each
+        EXPECT_GT(std::log2(Fe[3]/Fe[4]), 2.5) << "seed " << seed;
+        EXPECT_GT(std::log2(Te[3]/Te[4]), 0.9) << "seed " << seed;
+        forceErrors.push_back(Fe);
+        torqueErrors.push_back(Te);
     }
-    std::printf("periodicShells | force error | torque error\n");
-    for (std::size_t s = 0; s < shells.size(); ++s)
-    {
-        forceErrors[s] /= largestF;
-        torqueErrors[s] /= largestT;
-        std::printf("%d | %.2e | %.2e\n", shells[s], forceErrors[s],
-            torqueErrors[s]);
-    }
+    std::vector<double> Fmax, Fmed, Tmax, Tmed;
+    tabulate("periodicShells, force", shells, forceErrors, Fmax, Fmed);
+    tabulate("periodicShells, torque", shells, torqueErrors, Tmax, Tmed);
     for (std::size_t s = 1; s < shells.size(); ++s)
     {
-        EXPECT_LT(forceErrors[s], forceErrors[s - 1]);
-        EXPECT_LT(torqueErrors[s], torqueErrors[s - 1]);
+        EXPECT_LT(Fmax[s], Fmax[s - 1]);
+        EXPECT_LT(Tmax[s], Tmax[s - 1]);
     }
-    EXPECT_GT(std::log2(forceErrors[3]/forceErrors[4]), 1.8);
-    EXPECT_GT(std::log2(torqueErrors[3]/torqueErrors[4]), 0.9);
-    EXPECT_LT(forceErrors[4], 1.2e-5);
-    EXPECT_LT(torqueErrors[4], 1e-2);
+    EXPECT_LT(Fmax[4], 1e-4);
+    EXPECT_LT(Tmax[4], 5e-2);
 }
 
-// The cut-off against the converged sum (errors over the largest force):
-// the copies within the radius, among the minimum images (cell list)
-// below half the box and among 8 shells above it
+// The cut-off against the converged sum (errors over the largest force
+// of the configuration): the copies within the radius, among the minimum
+// images (cell list) below half the box and among 8 shells above it
 TEST(periodicPoleSum, cutoffConvergesToTheIndependentSum)
 {
     const Vector3d L(5e-4, 5e-4, 1e-3);
-    const std::vector<magneticFiber> fibers = randomFibers(10, L, 12, true);
-    const std::vector<double> radii{1.2*l, 1.5*l, 2*l, 2.4*l, 3*l, 4*l, 8*l};
-    std::vector<double> errors(radii.size(), 0);
-    double largest = 0;
-    for (int i = 0; i < 10; ++i)
+    const std::vector<double> radii{1.2, 1.5, 2, 2.4, 3, 4, 8};
+    std::vector<std::vector<double>> errors;
+    for (const unsigned seed : seeds)
     {
-        Vector3d F, T;
-        convergedSum(fibers, i, L, F, T);
-        largest = std::max(largest, F.norm());
-        for (std::size_t r = 0; r < radii.size(); ++r)
+        const std::vector<magneticFiber> fibers =
+            randomFibers(10, L, seed, true);
+        std::vector<double> e(radii.size(), 0);
+        double largest = 0;
+        for (int i = 0; i < 10; ++i)
         {
-            const poleAction a
-            (
-                productionAction(fibers, i, L, settings(8, false, 1, radii[r]))
-            );
-            errors[r] = std::max(errors[r], (a.force - F).norm());
+            Vector3d F, T;
+            convergedSum(fibers, i, L, F, T);
+            largest = std::max(largest, F.norm());
+            for (std::size_t r = 0; r < radii.size(); ++r)
+            {
+                const poleSumSettings s(settings(8, false, 1, radii[r]*l));
+                const poleAction a(productionAction(fibers, i, L, s));
+                e[r] = std::max(e[r], (a.force - F).norm());
+            }
         }
+        for (double& x : e)
+        {
+            x /= largest;
+        }
+        errors.push_back(e);
     }
-    std::printf("cutoff/l | force error\n");
-    for (std::size_t r = 0; r < radii.size(); ++r)
-    {
-        errors[r] /= largest;
-        std::printf("%.1f | %.2e\n", radii[r]/l, errors[r]);
-    }
+    std::vector<double> largest, median;
+    tabulate("cutoff/l", radii, errors, largest, median);
     for (std::size_t r = 1; r < radii.size(); ++r)
     {
-        EXPECT_LE(errors[r], errors[r - 1]);
+        EXPECT_LE(median[r], median[r - 1]);
     }
-    EXPECT_LT(errors.back(), 0.1*errors.front());
-    EXPECT_LT(errors[4], 2e-2);
-    EXPECT_LT(errors.back(), 0.01);
+    EXPECT_LT(largest.back(), 0.1*largest.front());
+    EXPECT_LT(largest.back(), 0.05);
 }
 
 // Wall reflections against the independent image sum (81 orders), with
-// the fibers' minimum images (errors over the largest force): the error
-// falls with every reflection
+// the fibers' minimum images (errors over the largest force of the
+// configuration): the error falls with every reflection
 TEST(periodicPoleSum, reflectionsConvergeToTheIndependentSum)
 {
     const Vector3d L(5e-4, 5e-4, 5e-4);
-    const std::vector<magneticFiber> fibers = randomFibers(6, L, 5, true);
-    const std::vector<int> reflections{0, 1, 2, 4, 8};
-    std::vector<double> errors(reflections.size(), 0);
-    double largest = 0;
-    for (int i = 0; i < 6; ++i)
+    const std::vector<double> reflections{0, 1, 2, 4, 8};
+    std::vector<std::vector<double>> errors;
+    for (const unsigned seed : seeds)
     {
-        Vector3d F, T;
-        squareSum(fibers, i, L, 0, 40, F, T);
-        largest = std::max(largest, F.norm());
-        for (std::size_t r = 0; r < reflections.size(); ++r)
+        const std::vector<magneticFiber> fibers =
+            randomFibers(6, L, seed, true);
+        std::vector<double> e(reflections.size(), 0);
+        double largest = 0;
+        for (int i = 0; i < 6; ++i)
         {
-            const poleSumSettings s(settings(0, true, reflections[r]));
-            const poleAction a(productionAction(fibers, i, L, s));
-            errors[r] = std::max(errors[r], (a.force - F).norm());
+            Vector3d F, T;
+            squareSum(fibers, i, L, 0, 40, F, T);
+            largest = std::max(largest, F.norm());
+            for (std::size_t r = 0; r < reflections.size(); ++r)
+            {
+                const poleSumSettings s
+                (
+                    settings(0, true, int(reflections[r]))
+                );
+                const poleAction a(productionAction(fibers, i, L, s));
+                e[r] = std::max(e[r], (a.force - F).norm());
+            }
         }
+        for (double& x : e)
+        {
+            x /= largest;
+        }
+        for (std::size_t r = 1; r < reflections.size(); ++r)
+        {
+            EXPECT_LT(e[r], e[r - 1]) << "seed " << seed;
+        }
+        errors.push_back(e);
     }
-    std::printf("reflections | force error\n");
-    for (std::size_t r = 0; r < reflections.size(); ++r)
-    {
-        errors[r] /= largest;
-        std::printf("%d | %.2e\n", reflections[r], errors[r]);
-    }
-    for (std::size_t r = 1; r < reflections.size(); ++r)
-    {
-        EXPECT_LT(errors[r], errors[r - 1]);
-    }
-    EXPECT_LT(errors[1], 5e-6);
-    EXPECT_LT(errors.back(), 1e-8);
+    std::vector<double> largest, median;
+    tabulate("reflections", reflections, errors, largest, median);
+    EXPECT_LT(largest[1], 1e-3);
+    EXPECT_LT(largest.back(), 1e-6);
 }

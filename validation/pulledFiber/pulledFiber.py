@@ -17,13 +17,14 @@ v0 = F/(6 pi eta a X_A) or F/(6 pi eta a Y_A).
   (self-induced velocity): tabled over five meshes of the 1 mm box (l/dx
   0.4 to 1.6) and four of a 2.4 mm box with l/dx <= 0.5 (0.21 to 0.5),
   the fiber at a cell vertex (its kernel spread over 8 cells) and at a
-  cell centre (mostly one). Checked: the error is linear in l/dx (its
-  ratio to l/dx within 25% over the large box's meshes), the same at a
-  vertex in both boxes (within 10%: the box's share is in the reference),
-  and within TOLERANCE for l/dx <= RULE: 0.17 to 0.69 l/dx on fiberFoam
-  (parallel at a vertex to perpendicular at a centre), 0.13 to 0.28 l/dx
-  on vorticityPotentialFoam (SBDF2), so that l/dx 0.5 gives up to 32%
-  and 14%. The point-force coupling has no correction for it yet.
+  cell centre (mostly one). Checked: its ratio to l/dx within 25% over
+  the large box's meshes (at a vertex linear; at a centre it falls
+  slowly with l/dx), the same at a vertex in both boxes (within 10%: the
+  box's share is in the reference), and within TOLERANCE for
+  l/dx <= RULE: 0.17 to 0.77 l/dx on fiberFoam (parallel at a vertex to
+  perpendicular at a centre), 0.12 to 0.28 l/dx on
+  vorticityPotentialFoam (SBDF2), so that l/dx 0.5 gives up to 32% and
+  14%. The point-force coupling has no correction for it yet.
 
 Writes pulledFiber.png and ends with the verdict line.
 """
@@ -192,8 +193,8 @@ def main():
     print(f"\nmesh rule: l/dx <= {RULE} keeps the two-way error within "
           + " and ".join(f"{t:.0%} ({s})" for s, t in TOLERANCE.items())
           + " wherever the fiber lies in its cell (it samples its own "
-          "disturbance, most at a cell centre; the error is linear in "
-          "l/dx)")
+          "disturbance, most at a cell centre; the error grows about "
+          "linearly with l/dx)")
 
     import matplotlib
     matplotlib.use("Agg")

@@ -43,14 +43,22 @@ namespace
 // Ranges the validation cases cover; outside them the start-up warns
 const Foam::scalar maxValidatedReynolds = 0.1;
 const Foam::scalar maxValidatedStokes = 1e-3;
-// Two-way, a pulled fiber samples its own disturbance and moves too fast
-// by 0.17 to 0.69 times l/dx (along its axis at a cell vertex to across it
-// at a cell centre; validation/pulledFiber), 9 to 32 % at 0.5; with the
-// stresslet to the fluid, a Jeffery period within 1 % up to 0.8
-// (validation/jefferyOrbit)
+// Two-way, a pulled fiber samples its own disturbance and moves too fast,
+// by a fraction of l/dx that depends on the fluid solver and on where the
+// fiber lies in its cell (along its axis at a cell vertex to across it at
+// a cell centre; validation/pulledFiber): 0.17 to 0.77 on fiberFoam, 0.12
+// to 0.28 on vorticityPotentialFoam; with the stresslet to the fluid, a
+// Jeffery period within 1 % up to l/dx 0.8 (validation/jefferyOrbit)
 const Foam::scalar maxLengthOverCellForDrag = 0.5;
-const Foam::scalar leastSelfInducedErrorPerLengthOverCell = 0.17;
-const Foam::scalar mostSelfInducedErrorPerLengthOverCell = 0.69;
+Foam::Pair<Foam::scalar> selfInducedErrorPerLengthOverCell
+(
+    const Foam::word& solver
+)
+{
+    return solver == "vorticityPotentialFoam"
+      ? Foam::Pair<Foam::scalar>(0.12, 0.28)
+      : Foam::Pair<Foam::scalar>(0.17, 0.77);
+}
 const Foam::scalar maxValidatedLengthOverCellStresslet = 0.8;
 const Foam::scalar maxValidatedVolumeFraction = 0.01;
 const Foam::scalar maxValidatedNumberDensity = 1;
@@ -404,23 +412,24 @@ void Foam::fiberCloud::printScene() const
     warnAbove("Stokes number", St, maxValidatedStokes);
     if (coupling_->type() != "oneWay")
     {
+        // The fluid solver running the cloud, whose range applies
+        const word solver(getEnv("FOAM_EXECUTABLE"));
+        const Pair<scalar> range(selfInducedErrorPerLengthOverCell(solver));
         const scalar lOverDx = length_/cell;
-        const scalar least = leastSelfInducedErrorPerLengthOverCell;
-        const scalar most = mostSelfInducedErrorPerLengthOverCell;
         Info<< "    two-way: a fiber samples its own disturbance; pulled,"
-            << " it moves " << 100*least*lOverDx << " to "
-            << 100*most*lOverDx
-            << " % too fast at l/dx = " << lOverDx
-            << " (validation/pulledFiber)" << endl;
+            << " it moves " << 100*range.first()*lOverDx << " to "
+            << 100*range.second()*lOverDx << " % too fast at l/dx = "
+            << lOverDx << " on " << solver << " (validation/pulledFiber)"
+            << endl;
         if (lOverDx > maxLengthOverCellForDrag)
         {
             WarningInFunction
                 << "l/dx = " << lOverDx << " exceeds "
                 << maxLengthOverCellForDrag << ": two-way coupled, a pulled"
                 << " fiber samples its own disturbance and moves "
-                << least << " to " << most << " times l/dx"
-                << " too fast (validation/pulledFiber); fewer cells (lower"
-                << " nx, ny, nz) lower it" << endl;
+                << range.first() << " to " << range.second() << " times"
+                << " l/dx too fast (validation/pulledFiber); fewer cells"
+                << " (lower nx, ny, nz) lower it" << endl;
         }
         if (coupling_->takesStresslet())
         {

@@ -11,6 +11,8 @@ License
 #include "fiberCloud.H"
 #include "wallPolyPatch.H"
 
+#include <limits>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::Enum<Foam::fiberStress::contribution>
@@ -100,7 +102,7 @@ Foam::fiberStress::fiberStress(const fiberCloud& cloud)
     mkDir(dir);
     file_.reset(new OFstream(dir/"stress.dat"));
     OFstream& os = file_();
-    os.precision(12);
+    os.precision(std::numeric_limits<double>::max_digits10);
     const vector& L = cloud.box().L();
     os  << "# The suspension's stress [Pa], each step (fiberStress.H)" << nl
         << "# Sigma_ij: force component i on a plane of normal j; the walls"

@@ -17,6 +17,8 @@ License
 #include "fiberRecord.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -133,6 +135,18 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
             "checkCutoff"
         }
     );
+    // A cut-off beyond the nearest images needs the shells that hold it
+    const scalar side = min(cloud.box().L().x(), cloud.box().L().y());
+    const label needed = label(std::ceil(settings_.cutoff/side - 0.5));
+    if (settings_.cutoff > 0 && settings_.shells < needed)
+    {
+        WarningInFunction
+            << "cutoff " << settings_.cutoff << " m reaches beyond the"
+            << " nearest images (half the box side, " << 0.5*side << " m):"
+            << " the pairs within it need periodicShells " << needed
+            << "; with periodicShells " << settings_.shells << " the"
+            << " copies beyond are left out" << endl;
+    }
     settings_.M = readMagnetisation(dict);
     Info<< "    magnetisation M = " << settings_.M << " A/m at H0 = " << H0_
         << " A/m" << endl;
