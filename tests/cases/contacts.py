@@ -20,9 +20,10 @@
      cloud re-solves with lowered friction where it would).
   3. A dense pack under strong gravity, whose contacts need sub-steps: a
      fluid step that would need more sub-steps than allowed stops with the
-     limit named and the step that would do. (Left to settle, that pack
-     overlaps by 0.38 D at the bottom: the paper's F_c has no weight term,
-     so a pile's load exceeds it.)
+     limit named and the step that would do. (Left to settle with the
+     paper's F_c alone, that pack overlapped by 0.38 D at the bottom; F_c
+     now takes at least a resting fiber's own load, but not the weight of
+     the fibers above it.)
 """
 
 import os
