@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -232,6 +233,48 @@ void tabulate
     }
 }
 
+// For each seed, n random fibers along the field: per value of a setting,
+// the largest force error against the reference over the configuration's
+// largest reference force
+std::vector<std::vector<double>> forceErrorsOverSeeds
+(
+    const int n,
+    const Vector3d& L,
+    const std::vector<double>& values,
+    const std::function<Vector3d(const std::vector<magneticFiber>&, int)>&
+        reference,
+    const std::function<poleSumSettings(double)>& settingsOf
+)
+{
+    std::vector<std::vector<double>> errors;
+    for (const unsigned seed : seeds)
+    {
+        const std::vector<magneticFiber> fibers =
+            randomFibers(n, L, seed, true);
+        std::vector<double> e(values.size(), 0);
+        double largest = 0;
+        for (int i = 0; i < n; ++i)
+        {
+            const Vector3d F(reference(fibers, i));
+            largest = std::max(largest, F.norm());
+            for (std::size_t k = 0; k < values.size(); ++k)
+            {
+                const poleAction a
+                (
+                    productionAction(fibers, i, L, settingsOf(values[k]))
+                );
+                e[k] = std::max(e[k], (a.force - F).norm());
+            }
+        }
+        for (double& x : e)
+        {
+            x /= largest;
+        }
+        errors.push_back(e);
+    }
+    return errors;
+}
+
 } // End anonymous namespace
 
 
@@ -371,31 +414,17 @@ TEST(periodicPoleSum, cutoffConvergesToTheIndependentSum)
 {
     const Vector3d L(5e-4, 5e-4, 1e-3);
     const std::vector<double> radii{1.2, 1.5, 2, 2.4, 3, 4, 8};
-    std::vector<std::vector<double>> errors;
-    for (const unsigned seed : seeds)
-    {
-        const std::vector<magneticFiber> fibers =
-            randomFibers(10, L, seed, true);
-        std::vector<double> e(radii.size(), 0);
-        double largest = 0;
-        for (int i = 0; i < 10; ++i)
+    const std::vector<std::vector<double>> errors = forceErrorsOverSeeds
+    (
+        10, L, radii,
+        [&](const std::vector<magneticFiber>& fibers, const int i)
         {
             Vector3d F, T;
             convergedSum(fibers, i, L, F, T);
-            largest = std::max(largest, F.norm());
-            for (std::size_t r = 0; r < radii.size(); ++r)
-            {
-                const poleSumSettings s(settings(8, false, 1, radii[r]*l));
-                const poleAction a(productionAction(fibers, i, L, s));
-                e[r] = std::max(e[r], (a.force - F).norm());
-            }
-        }
-        for (double& x : e)
-        {
-            x /= largest;
-        }
-        errors.push_back(e);
-    }
+            return F;
+        },
+        [](const double r) { return settings(8, false, 1, r*l); }
+    );
     std::vector<double> largest, median;
     tabulate("cutoff/l", radii, errors, largest, median);
     for (std::size_t r = 1; r < radii.size(); ++r)
@@ -413,37 +442,23 @@ TEST(periodicPoleSum, reflectionsConvergeToTheIndependentSum)
 {
     const Vector3d L(5e-4, 5e-4, 5e-4);
     const std::vector<double> reflections{0, 1, 2, 4, 8};
-    std::vector<std::vector<double>> errors;
-    for (const unsigned seed : seeds)
-    {
-        const std::vector<magneticFiber> fibers =
-            randomFibers(6, L, seed, true);
-        std::vector<double> e(reflections.size(), 0);
-        double largest = 0;
-        for (int i = 0; i < 6; ++i)
+    const std::vector<std::vector<double>> errors = forceErrorsOverSeeds
+    (
+        6, L, reflections,
+        [&](const std::vector<magneticFiber>& fibers, const int i)
         {
             Vector3d F, T;
             squareSum(fibers, i, L, 0, 40, F, T);
-            largest = std::max(largest, F.norm());
-            for (std::size_t r = 0; r < reflections.size(); ++r)
-            {
-                const poleSumSettings s
-                (
-                    settings(0, true, int(reflections[r]))
-                );
-                const poleAction a(productionAction(fibers, i, L, s));
-                e[r] = std::max(e[r], (a.force - F).norm());
-            }
-        }
-        for (double& x : e)
-        {
-            x /= largest;
-        }
+            return F;
+        },
+        [](const double k) { return settings(0, true, int(k)); }
+    );
+    for (const std::vector<double>& e : errors)
+    {
         for (std::size_t r = 1; r < reflections.size(); ++r)
         {
-            EXPECT_LT(e[r], e[r - 1]) << "seed " << seed;
+            EXPECT_LT(e[r], e[r - 1]);
         }
-        errors.push_back(e);
     }
     std::vector<double> largest, median;
     tabulate("reflections", reflections, errors, largest, median);
