@@ -35,7 +35,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberCloudBenchmark import CONTACT, PROPERTIES, run  # noqa: E402
+from fiberCloudBenchmark import (  # noqa: E402
+    CONTACT, PROPERTIES, run, step_times)
 from fiberfoam.foamFields import set_entry  # noqa: E402
 
 GOLDSCHMIDT = os.path.join(os.environ.get("WM_PROJECT_DIR", ""),
@@ -53,13 +54,6 @@ SCENES = {
 }
 COMPONENTS = ("magnetic", "contacts", "fiber solves", "tracking",
               "coupling and output")
-
-
-def step_times(log):
-    """Wall-clock seconds of each step after the first."""
-    clock = [float(t) for t in re.findall(
-        r"^ExecutionTime = ([0-9.eE+-]+)", log, re.M)]
-    return np.diff(clock)
 
 
 def dpm_run(name, steps, collisions):

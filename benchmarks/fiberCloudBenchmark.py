@@ -23,6 +23,8 @@ import os
 import re
 import sys
 
+import numpy as np
+
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_solver  # noqa: E402
 
@@ -33,6 +35,13 @@ PROPERTIES = "constant/fiberCloudProperties"
 
 CONTACT = ("{ type roughContact; roughness 1e-7; friction 0.3; "
            "lubrication reynolds; outerGap 1e-6; }")
+
+
+def step_times(log):
+    """Wall-clock seconds of each step after the first."""
+    clock = [float(t) for t in re.findall(
+        r"^ExecutionTime = ([0-9.eE+-]+)", log, re.M)]
+    return np.diff(clock)
 
 
 def run(name, cells, steps, number, coupling, contact="{ type none; }",
@@ -63,10 +72,8 @@ def run(name, cells, steps, number, coupling, contact="{ type none; }",
     cloud = sum(float(t) for t in re.findall(r"took ([0-9.eE+-]+) s", log))
     sub = re.findall(r"(\d+) sub-steps", log)
     sub_steps = int(sub[-1]) if sub else 1
-    clock = [float(t) for t in re.findall(r"ExecutionTime = ([0-9.eE+-]+)",
-                                          log)]
     # Time stepping only: from the first step's end to the last's
-    total = clock[-1] - clock[0]
+    total = step_times(log).sum()
     return cloud * (steps - 1) / steps, total, sub_steps
 
 
@@ -100,7 +107,6 @@ def main():
 
 def contact_scaling(args):
     """Contact cost against N at 1% volume fraction."""
-    import numpy as np
     print(f"roughContact at volume fraction 1%, {args.cells}^3 cells, "
           f"{args.steps} steps")
     print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} "

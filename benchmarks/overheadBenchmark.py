@@ -24,7 +24,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from dpmComparisonBenchmark import step_times  # noqa: E402
+from fiberCloudBenchmark import step_times  # noqa: E402
 from fiberfoam.cases import (  # noqa: E402
     make_case, run_solver, set_linear_couette)
 

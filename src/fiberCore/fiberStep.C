@@ -173,10 +173,13 @@ fiberCore::fiberStepResult fiberCore::fiberStep::take
         );
     }
 
-    result.axis = rotateAxis(old.axis, result.omega, dt);
     if (walls)
     {
         stopAtWalls(shape, old, dt, *walls, result);
+    }
+    else
+    {
+        result.axis = rotateAxis(old.axis, result.omega, dt);
     }
     return result;
 }

@@ -154,7 +154,8 @@ class fiberStep
             fiberStepResult& result
         ) const;
 
-        //- Stop the ends at the walls and hold the centre clear of them
+        //- Stop the ends at the walls and hold the centre clear of them;
+        //  sets the new axis
         void stopAtWalls
         (
             const fiberShape& shape,
