@@ -61,7 +61,7 @@ def run(name, cells, steps, number, coupling, contact="{ type none; }",
         (PROPERTIES, "fibers/diameter", 2e-6),
         (PROPERTIES, "coupling/type", coupling),
         (PROPERTIES, "bodyForce/type", "none"),
-        (PROPERTIES, "history/fibers", "(0)"),
+        (PROPERTIES, "history/fibers", "(0)" if number else "all"),
         (PROPERTIES, "initialFibers",
          f"{{ type {'random' if number else 'none'}; number {number}; "
          "seed 1; }")] + list(extra)
