@@ -45,6 +45,7 @@ SourceFiles
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 
 #include <array>
@@ -102,6 +103,17 @@ struct magneticCharges
         const magneticPole& a,
         const magneticPole& b,
         double radius
+    );
+
+    //- coulomb(a, b, radius), raising stiffness to pairStiffness(a, b,
+    //  radius) where that is larger: one distance for both, as the pole
+    //  sums need them
+    static inline Eigen::Vector3d coulomb
+    (
+        const magneticPole& a,
+        const magneticPole& b,
+        double radius,
+        double& stiffness
     );
 
     //- Bound on the Jacobian of coulomb(a, b, radius) in r:
@@ -176,20 +188,37 @@ inline Eigen::Vector3d fiberCore::magneticCharges::coulomb
 (
     const magneticPole& a,
     const magneticPole& b,
-    const double radius
+    const double radius,
+    double& stiffness
 )
 {
     const Eigen::Vector3d r = a.position - b.position;
     const double d = r.norm();
     const double c = mu0/(4*M_PI)*a.charge*b.charge;
+    const double R3 = radius*radius*radius;
     if (d >= 2*radius)
     {
-        return c/(d*d*d)*r;
+        const double cd3 = c/(d*d*d);
+        stiffness = std::max(stiffness, 2*std::abs(cd3));
+        return cd3*r;
     }
+    stiffness = std::max(stiffness, std::abs(c)/R3);
     // Overlapping balls: the force of the interaction energy
     // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r
     const double x = d/radius;
-    return c/(radius*radius*radius)*(1 - 9*x/16 + x*x*x/32)*r;
+    return c/R3*(1 - 9*x/16 + x*x*x/32)*r;
+}
+
+
+inline Eigen::Vector3d fiberCore::magneticCharges::coulomb
+(
+    const magneticPole& a,
+    const magneticPole& b,
+    const double radius
+)
+{
+    double stiffness = 0;
+    return coulomb(a, b, radius, stiffness);
 }
 
 
@@ -200,9 +229,9 @@ inline double fiberCore::magneticCharges::pairStiffness
     const double radius
 )
 {
-    const double d = (a.position - b.position).norm();
-    const double c = mu0/(4*M_PI)*std::abs(a.charge*b.charge);
-    return d >= 2*radius ? 2*c/(d*d*d) : c/(radius*radius*radius);
+    double stiffness = 0;
+    coulomb(a, b, radius, stiffness);
+    return stiffness;
 }
 
 #endif

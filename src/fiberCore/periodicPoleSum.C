@@ -92,7 +92,8 @@ void fiberCore::periodicPoleSum::addSources
 (
     const magneticFiber& f,
     const std::array<magneticPole, 2>& poles,
-    const std::vector<chargeSource>& sources,
+    const chargeSource* begin,
+    const chargeSource* end,
     const vector3& c,
     poleAction& action
 ) const
@@ -103,19 +104,18 @@ void fiberCore::periodicPoleSum::addSources
     tensor3 W(tensor3::Zero());
     std::array<vector3, 2> walls{vector3::Zero(), vector3::Zero()};
     double stiffness = action.stiffness;
-    for (const chargeSource& b : sources)
+    for (const chargeSource* b = begin; b != end; ++b)
     {
-        const magneticPole charge{c + b.pole.position, b.pole.charge};
+        const magneticPole charge{c + b->pole.position, b->pole.charge};
         vector3 Fb(vector3::Zero());
         for (const magneticPole& a : poles)
         {
-            const vector3 Fab(magneticCharges::coulomb(a, charge, radius));
+            const vector3 Fab
+            (
+                magneticCharges::coulomb(a, charge, radius, stiffness)
+            );
             Fb += Fab;
             T += (a.position - f.centre).cross(Fab);
-            stiffness = std::max
-            (
-                stiffness, magneticCharges::pairStiffness(a, charge, radius)
-            );
         }
         F += Fb;
         const double z = charge.position(2);
@@ -127,7 +127,7 @@ void fiberCore::periodicPoleSum::addSources
         }
         else
         {
-            W += pairVirial(0.5*(f.centre - c - b.owner), Fb);
+            W += pairVirial(0.5*(f.centre - c - b->owner), Fb);
         }
     }
     action.force += F;
@@ -136,6 +136,59 @@ void fiberCore::periodicPoleSum::addSources
     action.wallForces[0] += walls[0];
     action.wallForces[1] += walls[1];
     action.stiffness = stiffness;
+    action.evaluations += 2*(end - begin);
+}
+
+
+void fiberCore::periodicPoleSum::addPartner
+(
+    const magneticFiber& f,
+    const std::array<magneticPole, 2>& poles,
+    const std::size_t j,
+    const vector3& d,
+    const pairRange& range,
+    poleAction& action
+) const
+{
+    const double distance = d.norm();
+    if
+    (
+        distance >= range.inner
+     && (range.outer == 0 || distance < range.outer)
+    )
+    {
+        addSources
+        (
+            f, poles, sources_.data() + first_[j],
+            sources_.data() + first_[j + 1], f.centre + d, action
+        );
+    }
+}
+
+
+fiberCore::poleAction fiberCore::poleAction::zero()
+{
+    return
+    {
+        vector3::Zero(), vector3::Zero(), tensor3::Zero(),
+        {vector3::Zero(), vector3::Zero()}, 0, 0
+    };
+}
+
+
+fiberCore::poleAction& fiberCore::poleAction::operator+=
+(
+    const poleAction& other
+)
+{
+    force += other.force;
+    torque += other.torque;
+    stress += other.stress;
+    wallForces[0] += other.wallForces[0];
+    wallForces[1] += other.wallForces[1];
+    stiffness = std::max(stiffness, other.stiffness);
+    evaluations += other.evaluations;
+    return *this;
 }
 
 
@@ -163,9 +216,12 @@ void fiberCore::periodicPoleSum::setFibers
 {
     fibers_ = fibers;
     sources_.clear();
+    first_.assign(1, 0);
     for (const magneticFiber& f : fibers_)
     {
-        sources_.push_back(sourcesOf(f, true));
+        const std::vector<chargeSource> own(sourcesOf(f, true));
+        sources_.insert(sources_.end(), own.begin(), own.end());
+        first_.push_back(sources_.size());
     }
 
     bins_.reset();
@@ -184,28 +240,26 @@ void fiberCore::periodicPoleSum::setFibers
 fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
 (
     const magneticFiber& f,
-    const bool useCutoff
+    const pairRange& range
 ) const
 {
     const auto poles = magneticCharges::poles
     (
         f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
     );
-    poleAction action
-    {
-        vector3::Zero(), vector3::Zero(), tensor3::Zero(),
-        {vector3::Zero(), vector3::Zero()}, 0
-    };
+    poleAction action(poleAction::zero());
 
-    const double cutoff = useCutoff ? settings_.cutoff : 0;
-    if (useCutoff && bins_)
+    if (bins_ && range.outer > 0 && range.outer <= settings_.cutoff)
     {
         for (const int j : bins_->neighbours(f.centre))
         {
-            const vector3 d(minimumImage(fibers_[j].centre - f.centre));
-            if (fibers_[j].id != f.id && d.norm() <= cutoff)
+            if (fibers_[j].id != f.id)
             {
-                addSources(f, poles, sources_[j], f.centre + d, action);
+                addPartner
+                (
+                    f, poles, j, minimumImage(fibers_[j].centre - f.centre),
+                    range, action
+                );
             }
         }
     }
@@ -220,16 +274,12 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
             {
                 for (int ny = -n; ny <= n; ++ny)
                 {
-                    const vector3 dn(d + vector3(nx*L_(0), ny*L_(1), 0));
-                    if
-                    (
-                        !(self && nx == 0 && ny == 0)
-                     && (cutoff == 0 || dn.norm() <= cutoff)
-                    )
+                    if (!(self && nx == 0 && ny == 0))
                     {
-                        addSources
+                        addPartner
                         (
-                            f, poles, sources_[j], f.centre + dn, action
+                            f, poles, j, d + vector3(nx*L_(0), ny*L_(1), 0),
+                            range, action
                         );
                     }
                 }
@@ -238,9 +288,14 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
     }
 
     // The fiber's own wall images (its real poles excluded)
-    if (settings_.wallImages)
+    if (settings_.wallImages && range.inner == 0)
     {
-        addSources(f, poles, sourcesOf(f, false), f.centre, action);
+        const std::vector<chargeSource> images(sourcesOf(f, false));
+        addSources
+        (
+            f, poles, images.data(), images.data() + images.size(), f.centre,
+            action
+        );
     }
 
     action.stress += coupleStress(action.torque);

@@ -17,13 +17,17 @@ Description
     walls, up to 2k + 1 reflections) the images of every fiber and its
     own. A cut-off radius keeps the copies whose centres lie within it;
     below half the box a cell list finds them among the minimum images.
+    A sum may take only the pairs whose centres lie in a range of
+    distances (pairRange): near pairs at every sub-step and far pairs
+    held over the fluid step add up to the whole sum.
 
     The action on a fiber: force, torque about its centre, its share of
     the particle stress (a pair's virial over half the centres'
     separation; an image's force against the wall beyond which it lies,
     over the fiber's distance from that wall; the torque's couple
-    stress), the forces of the bottom and the top wall's images, and its
-    stiffest pole pair (magneticCharges::pairStiffness).
+    stress), the forces of the bottom and the top wall's images, its
+    stiffest pole pair (magneticCharges::pairStiffness) and the number of
+    pole-pole (Coulomb) evaluations it took.
 
 SourceFiles
     periodicPoleSum.C
@@ -73,6 +77,16 @@ struct poleSumSettings
 };
 
 
+//- The pairs a sum takes: those whose centres (of the partner's copy)
+//  lie at distances in [inner, outer); outer 0: no bound. The fiber's own
+//  wall images belong to the range that starts at 0.
+struct pairRange
+{
+    double inner;
+    double outer;
+};
+
+
 //- The pole forces' action on a fiber
 struct poleAction
 {
@@ -81,6 +95,14 @@ struct poleAction
     tensor3 stress;
     std::array<vector3, 2> wallForces;
     double stiffness;
+    long evaluations;
+
+    //- No action
+    static poleAction zero();
+
+    //- Add another's action: the stiffer pair of the two, the sum of the
+    //  rest
+    poleAction& operator+=(const poleAction& other);
 };
 
 
@@ -107,8 +129,10 @@ class periodicPoleSum
 
         std::vector<magneticFiber> fibers_;
 
-        //- Every fiber's charges and, with wall images, their images
-        std::vector<std::vector<chargeSource>> sources_;
+        //- Every fiber's charges and, with wall images, their images, in
+        //  one array: fiber j's from first_[j] to first_[j + 1]
+        std::vector<chargeSource> sources_;
+        std::vector<std::size_t> first_;
 
         //- Cell list over the fibers, for a cut-off below half the box
         std::unique_ptr<periodicBins> bins_;
@@ -130,14 +154,26 @@ class periodicPoleSum
         //- Separation d shifted along x and y to the nearest image
         vector3 minimumImage(const vector3& d) const;
 
-        //- Add the action of sources carried by a body centred at c on
-        //  the poles of f
+        //- Add the action of sources [begin, end) carried by a body
+        //  centred at c on the poles of f
         void addSources
         (
             const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
-            const std::vector<chargeSource>& sources,
+            const chargeSource* begin,
+            const chargeSource* end,
             const vector3& c,
+            poleAction& action
+        ) const;
+
+        //- Add fiber j's sources at separation d from f, if d is in range
+        void addPartner
+        (
+            const magneticFiber& f,
+            const std::array<magneticPole, 2>& poles,
+            std::size_t j,
+            const vector3& d,
+            const pairRange& range,
             poleAction& action
         ) const;
 
@@ -159,9 +195,15 @@ public:
         //- Every fiber of the box, for the sums that follow
         void setFibers(const std::vector<magneticFiber>& fibers);
 
-        //- The action on fiber f (one of them, by id) of all the others
-        //  and of all images, within the cut-off if asked
-        poleAction actionOn(const magneticFiber& f, bool useCutoff) const;
+        //- The action on fiber f (one of them, by id) of the others and
+        //  of the images whose centres lie in range: within the cut-off,
+        //  {0, settings.cutoff}; all, {0, 0}. A cell list serves ranges
+        //  within a cut-off below half the box.
+        poleAction actionOn
+        (
+            const magneticFiber& f,
+            const pairRange& range
+        ) const;
 };
 
 

@@ -103,13 +103,12 @@ poleAction productionAction
     const std::vector<magneticFiber>& fibers,
     const int i,
     const Vector3d& L,
-    const poleSumSettings& s,
-    const bool useCutoff = true
+    const poleSumSettings& s
 )
 {
     periodicPoleSum sum(s, Vector3d::Zero(), L);
     sum.setFibers(fibers);
-    return sum.actionOn(fibers[i], useCutoff);
+    return sum.actionOn(fibers[i], {0, s.cutoff});
 }
 
 // Independent reference: Coulomb's law written out between the point
@@ -291,6 +290,48 @@ TEST(periodicPoleSum, thirdLawOverRealAndPeriodicPairs)
         scale = std::max(scale, F.norm());
     }
     EXPECT_LT(total.norm(), 1e-12*scale);
+}
+
+TEST(periodicPoleSum, nearAndHeldPairsAddUpToTheWholeSum)
+{
+    // The cloud's multiple time stepping: the pairs nearer than r from a
+    // sum whose cell list is r wide, and the rest from the whole sum, make
+    // the whole action (force, torque, stress, wall forces, evaluations),
+    // with and without a cut-off, with periodic copies and wall images
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(40, L, 5, false);
+    const double r = 2.5*l;
+    for (const double cutoff : {0.0, 4e-4})
+    {
+        const poleSumSettings s(settings(1, true, 1, cutoff));
+        poleSumSettings nearSettings(s);
+        nearSettings.cutoff = r;
+        periodicPoleSum whole(s, Vector3d::Zero(), L);
+        periodicPoleSum near(nearSettings, Vector3d::Zero(), L);
+        whole.setFibers(fibers);
+        near.setFibers(fibers);
+        long held = 0;
+        for (const magneticFiber& f : fibers)
+        {
+            const poleAction all(whole.actionOn(f, {0, cutoff}));
+            const poleAction far(whole.actionOn(f, {r, cutoff}));
+            poleAction split(near.actionOn(f, {0, r}));
+            EXPECT_GT(split.evaluations, 0);
+            held += far.evaluations;
+            split += far;
+            const double F = all.force.norm(), T = all.torque.norm();
+            EXPECT_LT((split.force - all.force).norm(), 1e-12*F);
+            EXPECT_LT((split.torque - all.torque).norm(), 1e-12*T);
+            EXPECT_LT((split.stress - all.stress).norm(), 1e-12*F*l);
+            EXPECT_LT
+            (
+                (split.wallForces[1] - all.wallForces[1]).norm(), 1e-12*F
+            );
+            EXPECT_EQ(split.evaluations, all.evaluations);
+            EXPECT_DOUBLE_EQ(split.stiffness, all.stiffness);
+        }
+        EXPECT_GT(held, 0) << cutoff;
+    }
 }
 
 TEST(periodicPoleSum, shiftedFibersFeelTheSameForces)

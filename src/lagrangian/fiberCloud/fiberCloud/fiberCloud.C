@@ -901,22 +901,17 @@ void Foam::fiberCloud::evolve()
     // shorter step; the limit is read again at each sub-step, and the rest
     // of the step is split again where it has fallen below the sub-step
     times_.newStep();
-    auto updatePairs = [this]
-    {
-        times_.time(cloudTimes::magnetic, [this]{ magnetic_->update(); });
-        times_.time(cloudTimes::contacts, [this]{ contact_->update(); });
-    };
-    updatePairs();
     label subSteps = 0, left = 1;
     scalar dtSub = dt, smallest = dt, done = 0;
     const char* limitedBy = "";
     scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
     while (left > 0)
     {
-        if (subSteps)
-        {
-            updatePairs();
-        }
+        times_.time
+        (
+            cloudTimes::magnetic, [&]{ magnetic_->update(subSteps == 0); }
+        );
+        times_.time(cloudTimes::contacts, [this]{ contact_->update(); });
         // Each limit, what sets it, and the settings that would relax it
         struct stepLimit
         {
@@ -1038,6 +1033,7 @@ void Foam::fiberCloud::evolve()
             << " s, for the " << limitedBy << endl;
     }
     contact_->report();
+    magnetic_->report();
     if (contact_->walls())
     {
         Info<< "contact: largest friction/(mu |F_n|) "

@@ -97,6 +97,8 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
     direction_(dict.get<vector>("direction")),
     fieldTorque_(dict.get<bool>("fieldTorque")),
     checkCutoff_(dict.getOrDefault<bool>("checkCutoff", false)),
+    checkHeldPairs_(dict.getOrDefault<bool>("checkHeldPairs", false)),
+    nearRadius_(dict.getOrDefault<scalar>("nearRadius", 0)),
     settings_
     {
         0, fiberCore::vector3::Zero(), dict.get<label>("periodicShells"),
@@ -104,7 +106,12 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
         dict.getOrDefault<label>("reflections", 1),
         dict.getOrDefault<scalar>("cutoff", 0)
     },
-    stiffestPair_(0)
+    stiffestPair_(0),
+    evaluations_(0),
+    heldEvaluations_(0),
+    updates_(0),
+    heldError_(0),
+    heldScale_(0)
 {
     if
     (
@@ -132,11 +139,31 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
         {
             "type", "H0", "direction", "magnetisation", "fieldTorque",
             "periodicShells", "wallImages", "reflections", "cutoff",
-            "checkCutoff"
+            "checkCutoff", "nearRadius", "checkHeldPairs"
         }
     );
     // A cut-off beyond the nearest images needs the shells that hold it
     const scalar side = min(cloud.box().L().x(), cloud.box().L().y());
+    if
+    (
+        nearRadius_ < 0 || nearRadius_ >= 0.5*side
+     || (settings_.cutoff > 0 && nearRadius_ >= settings_.cutoff)
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "nearRadius " << nearRadius_ << " m: the pairs nearer are"
+            << " summed at every sub-step, the rest held over the fluid step;"
+            << " it must be at least 0 (0: none held), below half the box"
+            << " side (" << 0.5*side << " m) and below the cutoff "
+            << settings_.cutoff << " m where there is one"
+            << exit(FatalIOError);
+    }
+    if (checkHeldPairs_ && nearRadius_ == 0)
+    {
+        WarningInFunction
+            << "checkHeldPairs true with nearRadius 0: no pairs are held,"
+            << " there is nothing to check" << endl;
+    }
     const label needed = label(std::ceil(settings_.cutoff/side - 0.5));
     if (settings_.cutoff > 0 && settings_.shells < needed)
     {
@@ -155,40 +182,149 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::magneticModels::magneticChargeModel::update()
+fiberCore::periodicPoleSum
+Foam::magneticModels::magneticChargeModel::sumOf
+(
+    const std::vector<fiberCore::magneticFiber>& fibers,
+    const scalar cutoff
+) const
 {
-    List<fiberRecord> mine(cloud_.size());
+    fiberCore::poleSumSettings settings(settings_);
+    settings.cutoff = cutoff;
+    fiberCore::periodicPoleSum sum
+    (
+        settings, toEigen(cloud_.box().origin()), toEigen(cloud_.box().L())
+    );
+    sum.setFibers(fibers);
+    return sum;
+}
+
+
+fiberCore::poleAction Foam::magneticModels::magneticChargeModel::heldAction
+(
+    const fiberCore::periodicPoleSum& whole,
+    const fiberCore::magneticFiber& f
+)
+{
+    const fiberCore::poleAction action
+    (
+        whole.actionOn(f, {nearRadius_, settings_.cutoff})
+    );
+    heldEvaluations_ += action.evaluations;
+    return action;
+}
+
+
+void Foam::magneticModels::magneticChargeModel::holdFarPairs
+(
+    const fiberCore::periodicPoleSum& whole,
+    const List<fiberCore::magneticFiber>& mine
+)
+{
+    held_.clear();
+    scalar stiffest = 0;
+    for (const fiberCore::magneticFiber& f : mine)
+    {
+        const fiberCore::poleAction action(heldAction(whole, f));
+        stiffest = max(stiffest, action.stiffness);
+        held_.insert(f.id, action);
+    }
+    reduce(stiffest, maxOp<scalar>());
+    const scalar dt = cloud_.mesh().time().deltaTValue();
+    const scalar limit = stepLimitOfPairs(stiffest);
+    if (dt > limit)
+    {
+        FatalErrorInFunction
+            << "the pole pairs " << nearRadius_ << " m or more apart"
+            << " (nearRadius), held over the fluid step, need a step below "
+            << limit << " s, and deltaT is " << dt << " s: raise nearRadius"
+            << " (nearer pairs are summed at every sub-step), lower deltaT,"
+            << " or set nearRadius 0" << exit(FatalError);
+    }
+}
+
+
+void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
+{
+    List<fiberRecord> records(cloud_.size());
     label i = 0;
     for (const fiberParticle& p : cloud_)
     {
-        mine[i++] = fiberRecord(p);
+        records[i++] = fiberRecord(p);
     }
     std::vector<fiberCore::magneticFiber> fibers;
-    for (const fiberRecord& r : allProcessors(mine))
+    for (const fiberRecord& r : allProcessors(records))
     {
         fibers.push_back(r.magnetic());
     }
-    fiberCore::periodicPoleSum sum
-    (
-        settings_, toEigen(cloud_.box().origin()), toEigen(cloud_.box().L())
-    );
-    sum.setFibers(fibers);
+    List<fiberCore::magneticFiber> mine(records.size());
+    forAll(records, k)
+    {
+        mine[k] = records[k].magnetic();
+    }
+
+    if (fluidStep)
+    {
+        evaluations_ = heldEvaluations_ = heldError_ = heldScale_ = 0;
+        updates_ = 0;
+    }
+    ++updates_;
+
+    // The pairs summed at this sub-step: within the cut-off, or nearer
+    // than nearRadius with the rest held; the whole sum, where needed
+    const bool holding = nearRadius_ > 0;
+    const scalar reach = holding ? nearRadius_ : settings_.cutoff;
+    const fiberCore::periodicPoleSum sum(sumOf(fibers, reach));
+    bool arrived = false;
+    for (const fiberCore::magneticFiber& f : mine)
+    {
+        arrived = arrived || !held_.found(f.id);
+    }
+    std::unique_ptr<fiberCore::periodicPoleSum> whole;
+    if (holding && (fluidStep || checkHeldPairs_ || arrived))
+    {
+        whole.reset
+        (
+            new fiberCore::periodicPoleSum(sumOf(fibers, settings_.cutoff))
+        );
+    }
+    if (holding && fluidStep)
+    {
+        holdFarPairs(*whole, mine);
+    }
 
     forces_.clear();
     stiffestPair_ = 0;
     const bool check = checkCutoff_ && settings_.cutoff > 0;
     scalar error = 0, scale = 0;
-    for (const fiberRecord& r : mine)
+    for (const fiberCore::magneticFiber& f : mine)
     {
-        const fiberCore::poleAction action(sum.actionOn(r.magnetic(), true));
+        fiberCore::poleAction action(sum.actionOn(f, {0, reach}));
         stiffestPair_ = max(stiffestPair_, action.stiffness);
-        forces_.insert(r.id, action);
+        evaluations_ += action.evaluations;
+        if (holding)
+        {
+            // A fiber that arrived from another processor during the step
+            // has its held pairs summed where it arrives
+            if (!held_.found(f.id))
+            {
+                held_.insert(f.id, heldAction(*whole, f));
+            }
+            action += held_[f.id];
+            if (checkHeldPairs_)
+            {
+                const fiberCore::vector3 exact
+                (
+                    whole->actionOn(f, {0, settings_.cutoff}).force
+                );
+                heldError_ = max(heldError_, (action.force - exact).norm());
+                heldScale_ = max(heldScale_, exact.norm());
+            }
+        }
+        forces_.insert(f.id, action);
         if (check)
         {
-            const fiberCore::vector3 direct
-            (
-                sum.actionOn(r.magnetic(), false).force
-            );
+            const fiberCore::vector3 direct(sum.actionOn(f, {0, 0}).force);
             error = max(error, (action.force - direct).norm());
             scale = max(scale, direct.norm());
         }
@@ -201,6 +337,26 @@ void Foam::magneticModels::magneticChargeModel::update()
               /max(returnReduce(scale, maxOp<scalar>()), VSMALL)
             << " of the largest direct force" << endl;
     }
+}
+
+
+void Foam::magneticModels::magneticChargeModel::report() const
+{
+    Info<< "magnetic: " << returnReduce(evaluations_, sumOp<scalar>())
+        << " pole-pole evaluations at " << updates_ << " updates";
+    if (nearRadius_ > 0)
+    {
+        Info<< ", and " << returnReduce(heldEvaluations_, sumOp<scalar>())
+            << " of the pairs held over the step";
+        if (checkHeldPairs_)
+        {
+            Info<< "; the held pairs' force error "
+                << returnReduce(heldError_, maxOp<scalar>())
+                  /max(returnReduce(heldScale_, maxOp<scalar>()), VSMALL)
+                << " of the largest force";
+        }
+    }
+    Info<< endl;
 }
 
 

@@ -19,6 +19,13 @@ Description
     forces are explicit, and poleStepLimit() bounds the cloud's step by
     the stiffest pole pair.
 
+    Multiple time stepping: with nearRadius > 0 the pairs whose centres
+    are nearRadius or more apart are summed once per fluid step and held
+    over its sub-steps; the nearer pairs, whose forces change fast, are
+    summed at every sub-step. Held pairs stay explicit over the whole
+    fluid step, so their stiffest must allow it (else the run stops and
+    names nearRadius). nearRadius 0 sums every pair at every sub-step.
+
     \verbatim
         magnetic
         {
@@ -37,8 +44,13 @@ Description
             wallImages      true;           // needs the field along z
             reflections     1;              // images up to 2k+1 reflections
             cutoff          0;              // radius [m]; 0: all
+            nearRadius      0;              // pairs beyond held over the
+                                            // fluid step [m]; 0: none
             checkCutoff     false;          // also sum directly, log the
                                             // cut-off's force error
+            checkHeldPairs  false;          // also sum the held pairs at
+                                            // every sub-step, log the
+                                            // holding's force error
         }
     \endverbatim
 
@@ -86,6 +98,11 @@ class magneticChargeModel
         vector direction_;
         bool fieldTorque_;
         bool checkCutoff_;
+        bool checkHeldPairs_;
+
+        //- Pairs whose centres are this far apart or more are held over
+        //  the fluid step; 0: none
+        scalar nearRadius_;
 
         //- The pole sum's settings (the magnetisation M among them)
         fiberCore::poleSumSettings settings_;
@@ -93,8 +110,23 @@ class magneticChargeModel
         //- The pole forces' action on the local fibers, by id
         HashTable<fiberCore::poleAction, label, Hash<label>> forces_;
 
-        //- The stiffest pole pair of the cloud at the last update
+        //- The held pairs' share of it, summed at the fluid step's start
+        HashTable<fiberCore::poleAction, label, Hash<label>> held_;
+
+        //- The stiffest pole pair of the cloud at the last update, of the
+        //  pairs summed at each sub-step
         scalar stiffestPair_;
+
+        //- This fluid step's pole-pole evaluations on this processor: at
+        //  every sub-step, and of the held pairs; the sub-step updates
+        scalar evaluations_;
+        scalar heldEvaluations_;
+        label updates_;
+
+        //- The largest force error of the held pairs over the step, and
+        //  the largest exact force it is relative to (checkHeldPairs)
+        scalar heldError_;
+        scalar heldScale_;
 
 
     // Private Member Functions
@@ -105,6 +137,29 @@ class magneticChargeModel
         //- Stable explicit step of a pole pair of the given stiffness,
         //  taken as a contact's at the fiber's most mobile point
         scalar stepLimitOfPairs(const scalar stiffness) const;
+
+        //- The pole sum over the fibers, its cell list for pairs within
+        //  the given cut-off
+        fiberCore::periodicPoleSum sumOf
+        (
+            const std::vector<fiberCore::magneticFiber>& fibers,
+            const scalar cutoff
+        ) const;
+
+        //- The held pairs' action on a fiber
+        fiberCore::poleAction heldAction
+        (
+            const fiberCore::periodicPoleSum& whole,
+            const fiberCore::magneticFiber& f
+        );
+
+        //- Sum the held pairs of the local fibers into held_; stop if
+        //  the fluid step is beyond their stable step
+        void holdFarPairs
+        (
+            const fiberCore::periodicPoleSum& whole,
+            const List<fiberCore::magneticFiber>& mine
+        );
 
 
 public:
@@ -133,7 +188,9 @@ public:
 
         virtual scalar largestFieldTorque() const;
 
-        virtual void update();
+        virtual void update(bool fluidStep);
+
+        virtual void report() const;
 
         virtual void addTo
         (

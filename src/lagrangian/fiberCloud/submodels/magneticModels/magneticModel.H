@@ -107,8 +107,12 @@ public:
         //  field); zero without it
         virtual scalar largestFieldTorque() const = 0;
 
-        //- Gather the step's sources
-        virtual void update() = 0;
+        //- Gather the sources at a sub-step; fluidStep: the first of a
+        //  fluid step, where the pairs held over the step are refreshed
+        virtual void update(bool fluidStep) = 0;
+
+        //- Log the step's pole-pole evaluations
+        virtual void report() const = 0;
 
         //- Add a fiber's magnetic force and torque; the field torque at
         //  the axis the laws are evaluated at, moving with omega as

@@ -74,7 +74,10 @@ public:
             return 0;
         }
 
-        virtual void update()
+        virtual void update(bool)
+        {}
+
+        virtual void report() const
         {}
 
         virtual void addTo
