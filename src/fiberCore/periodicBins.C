@@ -60,8 +60,14 @@ int fiberCore::periodicBins::coordinate(const Eigen::Vector3d& p, int d) const
 
 void fiberCore::periodicBins::insert(const int id, const Eigen::Vector3d& p)
 {
+    bins_[binOf(p)].push_back(id);
+}
+
+
+std::size_t fiberCore::periodicBins::binOf(const Eigen::Vector3d& p) const
+{
     const int i = coordinate(p, 0), j = coordinate(p, 1), k = coordinate(p, 2);
-    bins_[i + n_[0]*(j + n_[1]*k)].push_back(id);
+    return i + std::size_t(n_[0])*(j + std::size_t(n_[1])*k);
 }
 
 

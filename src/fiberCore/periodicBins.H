@@ -27,6 +27,7 @@ SourceFiles
 #include <Eigen/Dense>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace fiberCore
@@ -73,8 +74,25 @@ public:
 
         void insert(int id, const Eigen::Vector3d& p);
 
+        //- The bin p falls in, as an index over all bins
+        std::size_t binOf(const Eigen::Vector3d& p) const;
+
         //- Ids of the points in the bins around p
         std::vector<int> neighbours(const Eigen::Vector3d& p) const;
+
+        //- Visit the bins within reach bins of p's in each direction:
+        //  visit(ids, shift), a bin's points and the periodic shift that
+        //  brings them next to p. A bin is visited once per shift (more
+        //  than once where a periodic direction has fewer than 2 reach + 1
+        //  bins); every point within reach times the bin size of p is
+        //  found at its nearest image.
+        template<class Visitor>
+        void forBinsAround
+        (
+            const Eigen::Vector3d& p,
+            int reach,
+            const Visitor& visit
+        ) const;
 
         //- Separation d shifted by periods to the nearest image
         Eigen::Vector3d minimumImage(const Eigen::Vector3d& d) const;
@@ -82,6 +100,51 @@ public:
 
 
 } // End namespace fiberCore
+
+
+// * * * * * * * * * * * * * * Template Functions  * * * * * * * * * * * * * //
+
+template<class Visitor>
+void fiberCore::periodicBins::forBinsAround
+(
+    const Eigen::Vector3d& p,
+    const int reach,
+    const Visitor& visit
+) const
+{
+    // In each direction the bins within reach, and their shifts
+    std::array<std::vector<std::pair<int, double>>, 3> around;
+    for (int d = 0; d < 3; ++d)
+    {
+        const int c = coordinate(p, d);
+        for (int i = c - reach; i <= c + reach; ++i)
+        {
+            const int wrapped = ((i % n_[d]) + n_[d]) % n_[d];
+            if (periodic_[d])
+            {
+                around[d].push_back({wrapped, L_(d)*((i - wrapped)/n_[d])});
+            }
+            else if (i == wrapped)
+            {
+                around[d].push_back({i, 0});
+            }
+        }
+    }
+    for (const auto& k : around[2])
+    {
+        for (const auto& j : around[1])
+        {
+            for (const auto& i : around[0])
+            {
+                visit
+                (
+                    bins_[i.first + n_[0]*(j.first + n_[1]*k.first)],
+                    Eigen::Vector3d(i.second, j.second, k.second)
+                );
+            }
+        }
+    }
+}
 
 #endif
 

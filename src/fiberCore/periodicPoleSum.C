@@ -15,62 +15,52 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-std::vector<fiberCore::periodicPoleSum::chargeSource>
-fiberCore::periodicPoleSum::sourcesOf
+void fiberCore::periodicPoleSum::addSourcesOf
 (
     const magneticFiber& f,
-    const bool real
+    const bool real,
+    std::vector<magneticPole>& sources,
+    std::vector<std::size_t>& first
 ) const
 {
-    // The images of the centre, in the order of each pole's images, are
-    // the centres of the image fibers
-    std::vector<magneticPole> centres;
+    const auto poles = magneticCharges::poles
+    (
+        f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
+    );
+    std::vector<magneticPole> images;
     if (settings_.wallImages)
     {
-        magneticCharges::addWallImages
-        (
-            {f.centre, 1}, zMin(), zMax(), settings_.reflections, centres
-        );
+        for (const magneticPole& pole : poles)
+        {
+            magneticCharges::addWallImages
+            (
+                pole, zMin(), zMax(), settings_.reflections, images
+            );
+        }
     }
-
-    std::vector<chargeSource> sources;
-    for
-    (
-        const magneticPole& pole
-      : magneticCharges::poles
-        (
-            f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
-        )
-    )
+    // Images lie beyond one wall or the other
+    const double middle = zMin() + 0.5*L_(2);
+    for (int g = 0; g < nGroups; ++g)
     {
-        if (real)
+        first.push_back(sources.size());
+        if (g == 0 && real)
         {
-            sources.push_back
-            (
-                {{pole.position - f.centre, pole.charge}, vector3::Zero()}
-            );
+            for (const magneticPole& pole : poles)
+            {
+                sources.push_back({pole.position - f.centre, pole.charge});
+            }
         }
-        if (!settings_.wallImages)
+        for (const magneticPole& image : images)
         {
-            continue;
-        }
-        std::vector<magneticPole> images;
-        magneticCharges::addWallImages
-        (
-            pole, zMin(), zMax(), settings_.reflections, images
-        );
-        for (std::size_t k = 0; k < images.size(); ++k)
-        {
-            sources.push_back
-            (
-                {
-                    {images[k].position - f.centre, images[k].charge},
-                    centres[k].position - f.centre
-                }
-            );
+            if (g == 1 + (image.position(2) > middle))
+            {
+                sources.push_back
+                (
+                    {image.position - f.centre, image.charge}
+                );
+            }
         }
     }
-    return sources;
 }
 
 
@@ -82,7 +72,10 @@ fiberCore::vector3 fiberCore::periodicPoleSum::minimumImage
     vector3 nearest(d);
     for (int c = 0; c < 2; ++c)
     {
-        nearest(c) -= L_(c)*std::round(d(c)/L_(c));
+        if (std::abs(d(c)) > 0.5*L_(c))
+        {
+            nearest(c) -= L_(c)*std::round(d(c)/L_(c));
+        }
     }
     return nearest;
 }
@@ -92,51 +85,49 @@ void fiberCore::periodicPoleSum::addSources
 (
     const magneticFiber& f,
     const std::array<magneticPole, 2>& poles,
-    const chargeSource* begin,
-    const chargeSource* end,
+    const magneticPole* sources,
+    const std::size_t* first,
     const vector3& c,
     poleAction& action
 ) const
 {
-    // Summed in locals, which the compiler keeps in registers
+    // Each group's forces on the two poles, summed in locals, which the
+    // compiler keeps in registers
     const double radius = 0.5*f.diameter;
-    vector3 F(vector3::Zero()), T(vector3::Zero());
-    tensor3 W(tensor3::Zero());
-    std::array<vector3, 2> walls{vector3::Zero(), vector3::Zero()};
     double stiffness = action.stiffness;
-    for (const chargeSource* b = begin; b != end; ++b)
+    std::array<vector3, 2> onPole{vector3::Zero(), vector3::Zero()};
+    std::array<vector3, nGroups> ofGroup;
+    for (int g = 0; g < nGroups; ++g)
     {
-        const magneticPole charge{c + b->pole.position, b->pole.charge};
-        vector3 Fb(vector3::Zero());
-        for (const magneticPole& a : poles)
+        vector3 F0(vector3::Zero()), F1(vector3::Zero());
+        for (std::size_t b = first[g]; b < first[g + 1]; ++b)
         {
-            const vector3 Fab
-            (
-                magneticCharges::coulomb(a, charge, radius, stiffness)
-            );
-            Fb += Fab;
-            T += (a.position - f.centre).cross(Fab);
+            const magneticPole charge
+            {
+                c + sources[b].position, sources[b].charge
+            };
+            F0 += magneticCharges::coulomb(poles[0], charge, radius, stiffness);
+            F1 += magneticCharges::coulomb(poles[1], charge, radius, stiffness);
         }
-        F += Fb;
-        const double z = charge.position(2);
-        if (z < zMin() || z > zMax())
-        {
-            walls[z > zMax()] += Fb;
-            const double wall = z > zMax() ? zMax() : zMin();
-            W += pairVirial(vector3(0, 0, f.centre(2) - wall), Fb);
-        }
-        else
-        {
-            W += pairVirial(0.5*(f.centre - c - b->owner), Fb);
-        }
+        onPole[0] += F0;
+        onPole[1] += F1;
+        ofGroup[g] = F0 + F1;
     }
-    action.force += F;
-    action.torque += T;
-    action.stress += W;
-    action.wallForces[0] += walls[0];
-    action.wallForces[1] += walls[1];
+
+    // The stress: the pair's force over half the centres' separation, an
+    // image's against its wall over the fiber's distance from the wall
+    action.force += onPole[0] + onPole[1];
+    action.torque +=
+        (poles[0].position - f.centre).cross(onPole[0])
+      + (poles[1].position - f.centre).cross(onPole[1]);
+    action.stress +=
+        pairVirial(0.5*(f.centre - c), ofGroup[0])
+      + pairVirial(vector3(0, 0, f.centre(2) - zMin()), ofGroup[1])
+      + pairVirial(vector3(0, 0, f.centre(2) - zMax()), ofGroup[2]);
+    action.wallForces[0] += ofGroup[1];
+    action.wallForces[1] += ofGroup[2];
     action.stiffness = stiffness;
-    action.evaluations += 2*(end - begin);
+    action.evaluations += 2*(first[nGroups] - first[0]);
 }
 
 
@@ -150,17 +141,17 @@ void fiberCore::periodicPoleSum::addPartner
     poleAction& action
 ) const
 {
-    const double distance = d.norm();
+    const double distance2 = d.squaredNorm();
     if
     (
-        distance >= range.inner
-     && (range.outer == 0 || distance < range.outer)
+        distance2 >= range.inner*range.inner
+     && (range.outer == 0 || distance2 < range.outer*range.outer)
     )
     {
         addSources
         (
-            f, poles, sources_.data() + first_[j],
-            sources_.data() + first_[j + 1], f.centre + d, action
+            f, poles, sources_.data(), first_.data() + nGroups*j,
+            f.centre + d, action
         );
     }
 }
@@ -215,25 +206,46 @@ void fiberCore::periodicPoleSum::setFibers
 )
 {
     fibers_ = fibers;
-    sources_.clear();
-    first_.assign(1, 0);
-    for (const magneticFiber& f : fibers_)
-    {
-        const std::vector<chargeSource> own(sourcesOf(f, true));
-        sources_.insert(sources_.end(), own.begin(), own.end());
-        first_.push_back(sources_.size());
-    }
-
     bins_.reset();
     const double cutoff = settings_.cutoff;
     if (cutoff > 0 && cutoff < 0.5*std::min(L_(0), L_(1)))
     {
-        bins_.reset(new periodicBins(origin_, L_, cutoff, {true, true, false}));
-        for (std::size_t j = 0; j < fibers_.size(); ++j)
+        bins_.reset
+        (
+            new periodicBins
+            (
+                origin_, L_, cutoff/binReach, {true, true, false}
+            )
+        );
+        std::vector<std::size_t> bin;
+        for (const magneticFiber& f : fibers_)
         {
+            bin.push_back(bins_->binOf(f.centre));
+        }
+        std::vector<std::size_t> order(fibers_.size());
+        for (std::size_t j = 0; j < order.size(); ++j)
+        {
+            order[j] = j;
+        }
+        std::stable_sort
+        (
+            order.begin(), order.end(),
+            [&bin](std::size_t a, std::size_t b) { return bin[a] < bin[b]; }
+        );
+        for (std::size_t j = 0; j < order.size(); ++j)
+        {
+            fibers_[j] = fibers[order[j]];
             bins_->insert(int(j), fibers_[j].centre);
         }
     }
+
+    sources_.clear();
+    first_.clear();
+    for (const magneticFiber& f : fibers_)
+    {
+        addSourcesOf(f, true, sources_, first_);
+    }
+    first_.push_back(sources_.size());
 }
 
 
@@ -251,17 +263,25 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
 
     if (bins_ && range.outer > 0 && range.outer <= settings_.cutoff)
     {
-        for (const int j : bins_->neighbours(f.centre))
-        {
-            if (fibers_[j].id != f.id)
+        bins_->forBinsAround
+        (
+            f.centre, binReach,
+            [&](const std::vector<int>& ids, const vector3& shift)
             {
-                addPartner
-                (
-                    f, poles, j, minimumImage(fibers_[j].centre - f.centre),
-                    range, action
-                );
+                const vector3 offset(shift - f.centre);
+                for (const int j : ids)
+                {
+                    if (fibers_[j].id != f.id)
+                    {
+                        addPartner
+                        (
+                            f, poles, j, fibers_[j].centre + offset, range,
+                            action
+                        );
+                    }
+                }
             }
-        }
+        );
     }
     else
     {
@@ -290,12 +310,11 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
     // The fiber's own wall images (its real poles excluded)
     if (settings_.wallImages && range.inner == 0)
     {
-        const std::vector<chargeSource> images(sourcesOf(f, false));
-        addSources
-        (
-            f, poles, images.data(), images.data() + images.size(), f.centre,
-            action
-        );
+        std::vector<magneticPole> images;
+        std::vector<std::size_t> first;
+        addSourcesOf(f, false, images, first);
+        first.push_back(images.size());
+        addSources(f, poles, images.data(), first.data(), f.centre, action);
     }
 
     action.stress += coupleStress(action.torque);

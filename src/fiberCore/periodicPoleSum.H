@@ -16,7 +16,8 @@ Description
     common shift changes nothing), and with wall images (ferromagnetic
     walls, up to 2k + 1 reflections) the images of every fiber and its
     own. A cut-off radius keeps the copies whose centres lie within it;
-    below half the box a cell list finds them among the minimum images.
+    below half the box a cell list finds them among the minimum images,
+    and the fibers are stored in the order of its bins.
     A sum may take only the pairs whose centres lie in a range of
     distances (pairRange): near pairs at every sub-step and far pairs
     held over the fluid step add up to the whole sum.
@@ -108,14 +109,14 @@ struct poleAction
 
 class periodicPoleSum
 {
-    //- A charge of a fiber or of its wall image, and the centre of the
-    //  body (fiber or image) that carries it, relative to the fiber's
-    //  centre
-    struct chargeSource
-    {
-        magneticPole pole;
-        vector3 owner;
-    };
+    //- A fiber's charges, relative to its centre, fall into three groups
+    //  whose stress differs: its own poles, and its wall images below the
+    //  bottom wall and above the top wall
+    static constexpr int nGroups = 3;
+
+    //- The cell list's bins are a cut-off over binReach wide, and a
+    //  fiber's partners lie within binReach bins of its own
+    static constexpr int binReach = 2;
 
 
     // Private data
@@ -127,11 +128,13 @@ class periodicPoleSum
         vector3 origin_;
         vector3 L_;
 
+        //- The fibers, ordered by their bin of the cell list (if there is
+        //  one), so that neighbours lie together in memory
         std::vector<magneticFiber> fibers_;
 
-        //- Every fiber's charges and, with wall images, their images, in
-        //  one array: fiber j's from first_[j] to first_[j + 1]
-        std::vector<chargeSource> sources_;
+        //- Every fiber's charges relative to its centre, in one array:
+        //  group g of fiber j from first_[nGroups j + g] to the next
+        std::vector<magneticPole> sources_;
         std::vector<std::size_t> first_;
 
         //- Cell list over the fibers, for a cut-off below half the box
@@ -143,25 +146,28 @@ class periodicPoleSum
         double zMin() const { return origin_(2); }
         double zMax() const { return origin_(2) + L_(2); }
 
-        //- The charges of a fiber relative to its centre: its poles if
-        //  real, and with wall images their images
-        std::vector<chargeSource> sourcesOf
+        //- Append the charges of a fiber relative to its centre by group:
+        //  its poles if real, and with wall images their images
+        void addSourcesOf
         (
             const magneticFiber& f,
-            bool real
+            bool real,
+            std::vector<magneticPole>& sources,
+            std::vector<std::size_t>& first
         ) const;
 
         //- Separation d shifted along x and y to the nearest image
         vector3 minimumImage(const vector3& d) const;
 
-        //- Add the action of sources [begin, end) carried by a body
-        //  centred at c on the poles of f
+        //- Add the action on the poles of f of the charge groups that
+        //  begin at first (first[0] to first[nGroups]) in sources, carried
+        //  by a body centred at c
         void addSources
         (
             const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
-            const chargeSource* begin,
-            const chargeSource* end,
+            const magneticPole* sources,
+            const std::size_t* first,
             const vector3& c,
             poleAction& action
         ) const;

@@ -5,7 +5,8 @@ Six fibers (tests/cases/fiberBox) in the settled Couette flow cross the
 processor boundary of a (2 1 1) decomposition and the cyclic faces. Serial
 and 'mpirun -np 2' histories of every fiber and step are compared:
 one-way coupled to 1e-12 relative, two-way coupled (solver tolerances
-1e-12) to 1e-8.
+1e-12) to 1e-8, and one-way with magnetic charges whose far pairs are held
+over the field torque's sub-steps (nearRadius) to 1e-12.
 """
 
 import os
@@ -22,12 +23,27 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PROPERTIES = "constant/fiberCloudProperties"
 
 
-def history(coupling, parallel):
-    name = f"{coupling}_{'parallel' if parallel else 'serial'}"
+# Magnetic charges whose field torque asks for sub-steps, and whose pairs
+# 0.2 mm or more apart are held over them: fibers that cross to the other
+# processor within a step take their held pairs along
+HELD_MAGNETIC = ("{ type magneticCharges; H0 3000; direction (0 0 1); "
+                 "magnetisation { type saturating; susceptibility 1000; "
+                 "saturation 1.7e6; } fieldTorque true; periodicShells 1; "
+                 "wallImages true; nearRadius 2e-4; }")
+SCENES = {"oneWay": ("oneWay", 1e-12, []),
+          "twoWay": ("twoWay", 1e-8, []),
+          "oneWay, magnetic pairs held over sub-steps":
+          ("oneWay", 1e-12, [(PROPERTIES, "magnetic", HELD_MAGNETIC)])}
+
+
+def history(scene, parallel):
+    coupling, _, extra = SCENES[scene]
+    name = (f"{scene.split(',')[0]}{'Held' if extra else ''}_"
+            f"{'parallel' if parallel else 'serial'}")
     case = make_case(
         os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
         [(PROPERTIES, "coupling/type", coupling),
-         ("fvSolution", "solvers/p/tolerance", 1e-12)])
+         ("fvSolution", "solvers/p/tolerance", 1e-12)] + extra)
     set_linear_couette(case)
     if parallel:
         run_parallel(case, 2)
@@ -45,7 +61,7 @@ def relative_difference(a, b, columns):
 
 def main():
     failures = 0
-    for coupling, tolerance in (("oneWay", 1e-12), ("twoWay", 1e-8)):
+    for coupling, (_, tolerance, _) in SCENES.items():
         serial, parallel = history(coupling, False), history(coupling, True)
         if serial["t"].size != parallel["t"].size or np.any(
                 serial["fiberId"] != parallel["fiberId"]):
@@ -68,7 +84,7 @@ def main():
               f"{worst:.3e} (tolerance {tolerance:g}); crossed cyclic "
               f"{crossed_cyclic}, processor {crossed_processor}: "
               f"{'PASS' if ok else 'FAIL'}")
-    print(f"{2 - failures} passed, {failures} failed")
+    print(f"{len(SCENES) - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

@@ -328,7 +328,7 @@ TEST(periodicPoleSum, nearAndHeldPairsAddUpToTheWholeSum)
                 (split.wallForces[1] - all.wallForces[1]).norm(), 1e-12*F
             );
             EXPECT_EQ(split.evaluations, all.evaluations);
-            EXPECT_DOUBLE_EQ(split.stiffness, all.stiffness);
+            EXPECT_NEAR(split.stiffness, all.stiffness, 1e-12*all.stiffness);
         }
         EXPECT_GT(held, 0) << cutoff;
     }

@@ -15,6 +15,7 @@ License
 #include "spheroidStresslet.H"
 #include "dictionaryKeys.H"
 #include "fiberRecord.H"
+#include "DynamicList.H"
 #include "addToRunTimeSelectionTable.H"
 
 #include <cmath>
@@ -200,21 +201,6 @@ Foam::magneticModels::magneticChargeModel::sumOf
 }
 
 
-fiberCore::poleAction Foam::magneticModels::magneticChargeModel::heldAction
-(
-    const fiberCore::periodicPoleSum& whole,
-    const fiberCore::magneticFiber& f
-)
-{
-    const fiberCore::poleAction action
-    (
-        whole.actionOn(f, {nearRadius_, settings_.cutoff})
-    );
-    heldEvaluations_ += action.evaluations;
-    return action;
-}
-
-
 void Foam::magneticModels::magneticChargeModel::holdFarPairs
 (
     const fiberCore::periodicPoleSum& whole,
@@ -225,7 +211,11 @@ void Foam::magneticModels::magneticChargeModel::holdFarPairs
     scalar stiffest = 0;
     for (const fiberCore::magneticFiber& f : mine)
     {
-        const fiberCore::poleAction action(heldAction(whole, f));
+        const fiberCore::poleAction action
+        (
+            whole.actionOn(f, {nearRadius_, settings_.cutoff})
+        );
+        heldEvaluations_ += action.evaluations;
         stiffest = max(stiffest, action.stiffness);
         held_.insert(f.id, action);
     }
@@ -240,6 +230,67 @@ void Foam::magneticModels::magneticChargeModel::holdFarPairs
             << limit << " s, and deltaT is " << dt << " s: raise nearRadius"
             << " (nearer pairs are summed at every sub-step), lower deltaT,"
             << " or set nearRadius 0" << exit(FatalError);
+    }
+}
+
+
+void Foam::magneticModels::magneticChargeModel::fetchArrivedHeld
+(
+    const List<fiberCore::magneticFiber>& mine
+)
+{
+    DynamicList<label> wanted;
+    for (const fiberCore::magneticFiber& f : mine)
+    {
+        if (!held_.found(f.id))
+        {
+            wanted.append(f.id);
+        }
+    }
+    if (!returnReduce(wanted.size() > 0, orOp<bool>()))
+    {
+        return;
+    }
+    List<labelList> allWanted(Pstream::nProcs());
+    allWanted[Pstream::myProcNo()] = wanted;
+    Pstream::gatherList(allWanted);
+    Pstream::scatterList(allWanted);
+
+    // Each processor offers the held actions it summed for the fibers
+    // that have left it
+    List<List<heldRecord>> offers(Pstream::nProcs());
+    DynamicList<heldRecord> mineOffered;
+    forAll(allWanted, proc)
+    {
+        for (const label id : allWanted[proc])
+        {
+            if (proc != Pstream::myProcNo() && held_.found(id))
+            {
+                mineOffered.append(heldRecord(id, held_[id]));
+            }
+        }
+    }
+    offers[Pstream::myProcNo()] = mineOffered;
+    Pstream::gatherList(offers);
+    Pstream::scatterList(offers);
+    for (const List<heldRecord>& fromProc : offers)
+    {
+        for (const heldRecord& r : fromProc)
+        {
+            if (!held_.found(r.id))
+            {
+                held_.insert(r.id, r.action());
+            }
+        }
+    }
+    for (const label id : wanted)
+    {
+        if (!held_.found(id))
+        {
+            FatalErrorInFunction
+                << "fiber " << id << " has no held pole pairs on any"
+                << " processor" << exit(FatalError);
+        }
     }
 }
 
@@ -275,13 +326,8 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
     const bool holding = nearRadius_ > 0;
     const scalar reach = holding ? nearRadius_ : settings_.cutoff;
     const fiberCore::periodicPoleSum sum(sumOf(fibers, reach));
-    bool arrived = false;
-    for (const fiberCore::magneticFiber& f : mine)
-    {
-        arrived = arrived || !held_.found(f.id);
-    }
     std::unique_ptr<fiberCore::periodicPoleSum> whole;
-    if (holding && (fluidStep || checkHeldPairs_ || arrived))
+    if (holding && (fluidStep || checkHeldPairs_))
     {
         whole.reset
         (
@@ -291,6 +337,10 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
     if (holding && fluidStep)
     {
         holdFarPairs(*whole, mine);
+    }
+    else if (holding)
+    {
+        fetchArrivedHeld(mine);
     }
 
     forces_.clear();
@@ -304,12 +354,6 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
         evaluations_ += action.evaluations;
         if (holding)
         {
-            // A fiber that arrived from another processor during the step
-            // has its held pairs summed where it arrives
-            if (!held_.found(f.id))
-            {
-                held_.insert(f.id, heldAction(*whole, f));
-            }
             action += held_[f.id];
             if (checkHeldPairs_)
             {

@@ -63,6 +63,7 @@ SourceFiles
 #define magneticChargeModel_H
 
 #include "magneticModel.H"
+#include "heldRecord.H"
 #include "periodicPoleSum.H"
 #include "vector.H"
 #include "HashTable.H"
@@ -146,12 +147,9 @@ class magneticChargeModel
             const scalar cutoff
         ) const;
 
-        //- The held pairs' action on a fiber
-        fiberCore::poleAction heldAction
-        (
-            const fiberCore::periodicPoleSum& whole,
-            const fiberCore::magneticFiber& f
-        );
+        //- Fetch the held pairs of the fibers that came from another
+        //  processor during the step from the one that summed them
+        void fetchArrivedHeld(const List<fiberCore::magneticFiber>& mine);
 
         //- Sum the held pairs of the local fibers into held_; stop if
         //  the fluid step is beyond their stable step
