@@ -5,15 +5,31 @@ DPMFoam: the Goldschmidt tutorial from the OpenFOAM source set-up
 unpacked (24 750 parcels, 5 400 cells, pairCollision), as shipped and with
 collisionModel none, so that the collisions' share is their difference.
 fiberFoam: the same number of fibers (l = 20 um, l/D = 10, volume
-fraction 0.5 %, 16^3 cells, dt = 5 ms, two-way), four scenes: hydrodynamics
-only, + roughContact, + magnetic charges with a cut-off of 50 um, and of
-0.1 mm. The runs interleave round by round; each figure is the median over
-the rounds of the wall-clock time per step (its mean over the steps after
-the first) over the particle count, in us per particle-step, and per
-particle and sub-step (DPMFoam's move-collide sub-cycles, the cloud's
-sub-steps) for the collisions and the contacts; for
-fiberFoam also the cloud's own breakdown by component (its "fiberCloud:
-times" line) and the ratios to DPMFoam's parcel-step.
+fraction 0.5 %, 16^3 cells, dt = 5 ms, two-way): hydrodynamics only,
++ roughContact, + magnetic charges with a cut-off of 50 um and of 0.1 mm,
+the last also with the pairs 40 um (2 l) or more apart held over the
+sub-steps (nearRadius); each contact scene with the sub-steps taken by
+the fibers that need them (subStepFibers needing, the default) and, for
+reference, by every fiber (all, with every pole pair at every sub-step:
+the exact path). The runs interleave round by round; each figure is the
+median over the rounds of the wall-clock time per step (its mean over the
+steps after the first) over the particle count, in us per particle-step,
+and per particle and sub-step (DPMFoam's move-collide sub-cycles, the
+cloud's sub-steps) for the collisions and the contacts; for fiberFoam
+also the cloud's own breakdown by component (its "fiberCloud: times"
+line) and the ratios to DPMFoam's parcel-step.
+
+The magnetic update against the Coulomb evaluations it must do: the
+cloud logs the pole-pole evaluations of each step; benchmarks/coulombRate
+times one bare evaluation (magneticCharges::coulomb over a flat array),
+compiled here as the library is (-O3); the update's time over its
+evaluations is printed as a multiple of that.
+
+What the approximations cost: every fiber's position and axis after the
+steps against the exact path's (subStepFibers all, nearRadius 0), as the
+largest |x - x_exact|/l and |z - z_exact|, beside the largest
+displacement over l; and the held pairs' largest force error of a step
+against the exact per-sub-step sum (checkHeldPairs, in a run of its own).
 
 A benchmark, not a test: it prints figures and passes no verdict. The
 machine's other load moves the times; the ratios, measured in the same
@@ -38,6 +54,7 @@ sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberCloudBenchmark import (  # noqa: E402
     CONTACT, PROPERTIES, run, step_times)
 from fiberfoam.foamFields import set_entry  # noqa: E402
+from fiberfoam.jeffery import read_history  # noqa: E402
 
 GOLDSCHMIDT = os.path.join(os.environ.get("WM_PROJECT_DIR", ""),
                            "tutorials/lagrangian/DPMFoam/Goldschmidt")
@@ -45,12 +62,21 @@ LENGTH, VOLUME_FRACTION = 2e-5, 0.005
 MAGNETIC = ("{{ type magneticCharges; H0 1000; direction (0 0 1); "
             "magnetisation {{ type saturating; susceptibility 1000; "
             "saturation 1.7e6; }} fieldTorque true; periodicShells 0; "
-            "wallImages true; reflections 1; cutoff {cutoff}; }}")
+            "wallImages true; reflections 1; cutoff {cutoff}; "
+            "nearRadius {near}; checkHeldPairs {check}; }}")
+NEAR = 2 * LENGTH
+# Scene: contact, magnetic cut-off, nearRadius, subStepFibers, and the
+# scene whose path is exact for it
 SCENES = {
-    "hydrodynamics": ("{ type none; }", None),
-    "+ roughContact": (CONTACT, None),
-    "+ magnetic, cut-off 50 um": (CONTACT, 5e-5),
-    "+ magnetic, cut-off 0.1 mm": (CONTACT, 1e-4),
+    "hydrodynamics": ("{ type none; }", None, 0, "needing", None),
+    "+ roughContact": (CONTACT, None, 0, "needing", "+ roughContact, all"),
+    "+ roughContact, all": (CONTACT, None, 0, "all", None),
+    "+ magnetic 50 um": (CONTACT, 5e-5, 0, "needing", None),
+    "+ magnetic 0.1 mm": (CONTACT, 1e-4, 0, "needing",
+                          "+ magnetic 0.1 mm, all"),
+    "+ magnetic 0.1 mm, held": (CONTACT, 1e-4, NEAR, "needing",
+                                "+ magnetic 0.1 mm, all"),
+    "+ magnetic 0.1 mm, all": (CONTACT, 1e-4, 0, "all", None),
 }
 COMPONENTS = ("magnetic", "contacts", "fiber solves", "tracking",
               "coupling and output")
@@ -85,27 +111,86 @@ def dpm_run(name, steps, collisions):
         np.median(cycles) if cycles else 1
 
 
-def fiber_run(name, scene, steps, number):
-    """A fiberFoam scene: seconds per step, sub-steps per step (median),
-    and the cloud's seconds per step by component (means over the steps
-    after the first)."""
-    contact, cutoff = SCENES[scene]
-    side = (number * np.pi * (LENGTH / 10)**2 * LENGTH / 4
+def case_dir(name):
+    return os.path.join(HERE, "runs", name)
+
+
+def box_side(number):
+    """The cube that holds the fibers at the volume fraction."""
+    return (number * np.pi * (LENGTH / 10)**2 * LENGTH / 4
             / VOLUME_FRACTION) ** (1 / 3)
+
+
+def fiber_run(name, scene, steps, number, check=False):
+    """A fiberFoam scene: seconds per step, sub-steps per step (median),
+    the cloud's seconds per step by component (means over the steps after
+    the first), the pole-pole evaluations of the last step, and the held
+    pairs' largest force error (with check)."""
+    contact, cutoff, near, fibers, _ = SCENES[scene]
+    side = box_side(number)
     extra = [(PROPERTIES, "fibers/length", LENGTH),
              (PROPERTIES, "fibers/diameter", LENGTH / 10),
+             (PROPERTIES, "subStepFibers", fibers),
+             (PROPERTIES, "history/fibers", "all"),
              ("caseParameters", "Uwall", side)]
     if cutoff:
-        extra.append((PROPERTIES, "magnetic",
-                      MAGNETIC.format(cutoff=cutoff)))
+        extra.append((PROPERTIES, "magnetic", MAGNETIC.format(
+            cutoff=cutoff, near=near, check=str(check).lower())))
     run(name, 16, steps, number, "twoWay", contact, side, extra)
-    with open(os.path.join(HERE, "runs", name, "log.fiberFoam")) as f:
+    with open(os.path.join(case_dir(name), "log.fiberFoam")) as f:
         log = f.read()
     sub = [int(n) for n in re.findall(r"fiberCloud: (\d+) sub-steps", log)]
     parts = {c: np.mean([float(v) for v in re.findall(
         r"fiberCloud: times .*?" + c + r" ([0-9.eE+-]+)", log)][1:])
         for c in COMPONENTS}
-    return np.mean(step_times(log)), np.median(sub) if sub else 1, parts
+    counts = re.findall(r"magnetic: ([0-9.eE+-]+) pole-pole evaluations"
+                        r"[^,\n]*(?:, and ([0-9.eE+-]+) of the pairs)?", log)
+    evaluations = sum(float(c or 0) for c in counts[-1]) if counts else 0
+    errors = [float(e) for e in re.findall(
+        r"held pairs' force error ([0-9.eE+-]+)", log)]
+    return (np.mean(step_times(log)), np.median(sub) if sub else 1, parts,
+            evaluations, max(errors) if errors else None)
+
+
+def departure(name, exact, side):
+    """Largest |x - x_exact|/l and |z - z_exact| of every fiber at the last
+    step, and the largest displacement over l (exact path)."""
+    a, b = (read_history(os.path.join(
+        case_dir(n), "postProcessing/fiberCloud/0/fiberHistory.dat"))
+        for n in (name, exact))
+    last = a["t"] == a["t"].max()
+    first = b["t"] == b["t"].min()
+    order = [np.argsort(h["fiberId"][m]) for h, m in ((a, last), (b, last))]
+
+    def at(h, mask, k, columns):
+        return np.column_stack([h[c][mask] for c in columns])[k]
+
+    position = ("x", "y", "z")
+    axis = ("axis_x", "axis_y", "axis_z")
+    dx = at(a, last, order[0], position) - at(b, last, order[1], position)
+    dz = at(a, last, order[0], axis) - at(b, last, order[1], axis)
+    start = at(b, first, np.argsort(b["fiberId"][first]), position)
+    moved = at(b, last, order[1], position) - start
+    # Periodic wraps are whole box sides; a fiber moves far less
+    for d in (dx, moved):
+        d[:, :2] -= side * np.round(d[:, :2] / side)
+    return (np.linalg.norm(dx, axis=1).max() / LENGTH,
+            np.linalg.norm(dz, axis=1).max(),
+            np.linalg.norm(moved, axis=1).max() / LENGTH)
+
+
+def coulomb_rate():
+    """ns per bare pole-pole evaluation (benchmarks/coulombRate)."""
+    source = os.path.join(HERE, "coulombRate", "coulombRate.C")
+    binary = os.path.join(HERE, "runs", "coulombRate")
+    os.makedirs(os.path.dirname(binary), exist_ok=True)
+    subprocess.run(["g++", "-std=c++14", "-O3", "-I/usr/include/eigen3",
+                    "-I" + os.path.join(os.environ["FIBERFOAM_DIR"],
+                                        "src/fiberCore"),
+                    source, "-o", binary], check=True)
+    out = subprocess.run([binary], capture_output=True, text=True,
+                         check=True).stdout
+    return float(out.split()[0])
 
 
 def main():
@@ -119,18 +204,22 @@ def main():
     if not os.path.isdir(GOLDSCHMIDT):
         print(f"no DPMFoam Goldschmidt tutorial at {GOLDSCHMIDT}")
         return 1
+    bare = coulomb_rate()
 
     dpm, dpm_free, fibers = [], [], {s: [] for s in SCENES}
     parcels = cycles = 0
+    names = {scene: f"dpmScene{k}" for k, scene in enumerate(SCENES)}
     for r in range(args.rounds):
         t, parcels, cycles = dpm_run("dpmGoldschmidt", args.dpm_steps, True)
         dpm.append(t)
         dpm_free.append(dpm_run("dpmNoCollisions", args.dpm_steps,
                                 False)[0])
-        for k, scene in enumerate(SCENES):
-            fibers[scene].append(fiber_run(f"dpmScene{k}", scene,
-                                           args.steps, args.fibers))
+        for scene in SCENES:
+            fibers[scene].append(fiber_run(names[scene], scene, args.steps,
+                                           args.fibers))
         print(f"round {r + 1} of {args.rounds} done", flush=True)
+    held = fiber_run("dpmHeldCheck", "+ magnetic 0.1 mm, held", 2,
+                     args.fibers, check=True)[4]
 
     us = 1e6
     step = np.median(dpm) / parcels
@@ -142,19 +231,48 @@ def main():
           f"({cycles:g} sub-cycles)")
     print(f"\nfiberFoam, {args.fibers} fibers, two-way; us per fiber-step "
           "(whole step, then the cloud's components), sub-steps, ratio to "
-          "DPMFoam's parcel-step")
-    print(f"{'scene':>28} {'step':>9} {'sub':>5} "
+          "DPMFoam's parcel-step, contacts per fiber and sub-step over "
+          "DPMFoam's collisions per parcel and sub-cycle")
+    print(f"{'scene':>26} {'step':>8} {'sub':>4} "
           + " ".join(f"{c:>12}" for c in COMPONENTS)
-          + f" {'/ DPMFoam':>10} {'contacts/sub-step / collision':>30}")
+          + f" {'/ DPMFoam':>9} {'contacts / collisions':>22}")
     for scene, rows in fibers.items():
         t = np.median([r[0] for r in rows]) / args.fibers
         sub = np.median([r[1] for r in rows])
         parts = {c: np.median([r[2][c] for r in rows]) / args.fibers
                  for c in COMPONENTS}
         contact_ratio = parts["contacts"] / sub / (collide / cycles)
-        print(f"{scene:>28} {us * t:9.2f} {sub:5.0f} "
+        print(f"{scene:>26} {us * t:8.2f} {sub:4.0f} "
               + " ".join(f"{us * parts[c]:12.2f}" for c in COMPONENTS)
-              + f" {t / step:10.2f} {contact_ratio:30.2f}")
+              + f" {t / step:9.2f} {contact_ratio:22.2f}")
+
+    print(f"\nmagnetic update against its Coulomb evaluations (bare: "
+          f"{bare:.2f} ns each)")
+    print(f"{'scene':>26} {'evaluations/fiber-step':>23} "
+          f"{'ns/evaluation':>14} {'/ bare':>7}")
+    for scene, rows in fibers.items():
+        if SCENES[scene][1]:
+            count = np.median([r[3] for r in rows])
+            seconds = np.median([r[2]["magnetic"] for r in rows])
+            per = 1e9 * seconds / count
+            print(f"{scene:>26} {count / args.fibers:23.0f} {per:14.2f} "
+                  f"{per / bare:7.2f}")
+
+    print(f"\nwhat the approximations cost, after {args.steps} steps, "
+          "against the exact path")
+    print(f"{'scene':>26} {'speed-up':>9} {'max |dx|/l':>11} "
+          f"{'max |dz|':>9} {'max displacement/l':>19}")
+    for scene, (_, _, _, _, exact) in SCENES.items():
+        if exact:
+            dx, dz, moved = departure(names[scene], names[exact],
+                                      box_side(args.fibers))
+            speed = np.median([r[0] for r in fibers[exact]]) / np.median(
+                [r[0] for r in fibers[scene]])
+            print(f"{scene:>26} {speed:9.2f} {dx:11.2e} {dz:9.2e} "
+                  f"{moved:19.3f}")
+    print(f"held pairs' largest force error of a step, over the largest "
+          f"force: {held:.2e}" if held is not None else
+          "held pairs' force error: not logged")
     return 0
 
 

@@ -80,12 +80,15 @@ public:
         //- Ids of the points in the bins around p
         std::vector<int> neighbours(const Eigen::Vector3d& p) const;
 
+        //- The number of bins
+        std::size_t size() const { return bins_.size(); }
+
         //- Visit the bins within reach bins of p's in each direction:
-        //  visit(ids, shift), a bin's points and the periodic shift that
-        //  brings them next to p. A bin is visited once per shift (more
-        //  than once where a periodic direction has fewer than 2 reach + 1
-        //  bins); every point within reach times the bin size of p is
-        //  found at its nearest image.
+        //  visit(bin, shift), a bin (as binOf gives it) and the periodic
+        //  shift that brings its points next to p. A bin is visited once
+        //  per shift (more than once where a periodic direction has fewer
+        //  than 2 reach + 1 bins); every point within reach times the bin
+        //  size of p is found at its nearest image.
         template<class Visitor>
         void forBinsAround
         (
@@ -138,7 +141,7 @@ void fiberCore::periodicBins::forBinsAround
             {
                 visit
                 (
-                    bins_[i.first + n_[0]*(j.first + n_[1]*k.first)],
+                    i.first + std::size_t(n_[0])*(j.first + n_[1]*k.first),
                     Eigen::Vector3d(i.second, j.second, k.second)
                 );
             }

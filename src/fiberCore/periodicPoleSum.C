@@ -232,10 +232,15 @@ void fiberCore::periodicPoleSum::setFibers
             order.begin(), order.end(),
             [&bin](std::size_t a, std::size_t b) { return bin[a] < bin[b]; }
         );
+        binStart_.assign(bins_->size() + 1, 0);
         for (std::size_t j = 0; j < order.size(); ++j)
         {
             fibers_[j] = fibers[order[j]];
-            bins_->insert(int(j), fibers_[j].centre);
+            ++binStart_[bin[order[j]] + 1];
+        }
+        for (std::size_t b = 0; b < bins_->size(); ++b)
+        {
+            binStart_[b + 1] += binStart_[b];
         }
     }
 
@@ -266,10 +271,11 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
         bins_->forBinsAround
         (
             f.centre, binReach,
-            [&](const std::vector<int>& ids, const vector3& shift)
+            [&](const std::size_t bin, const vector3& shift)
             {
                 const vector3 offset(shift - f.centre);
-                for (const int j : ids)
+                const std::size_t end = binStart_[bin + 1];
+                for (std::size_t j = binStart_[bin]; j < end; ++j)
                 {
                     if (fibers_[j].id != f.id)
                     {

@@ -137,8 +137,10 @@ class periodicPoleSum
         std::vector<magneticPole> sources_;
         std::vector<std::size_t> first_;
 
-        //- Cell list over the fibers, for a cut-off below half the box
+        //- Cell list over the fibers, for a cut-off below half the box:
+        //  the fibers of bin b from binStart_[b] to binStart_[b + 1]
         std::unique_ptr<periodicBins> bins_;
+        std::vector<std::size_t> binStart_;
 
 
     // Private member functions

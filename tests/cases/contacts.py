@@ -24,6 +24,11 @@
      paper's F_c alone, that pack overlapped by 0.38 D at the bottom; F_c
      now takes at least a resting fiber's own load, but not the weight of
      the fibers above it.)
+  4. A sheared pack at 1 % (subStepFibers needing against all): under half
+     the fibers take the sub-steps (measured 23 %), and every position
+     stays within 1 % of the largest displacement of the path where all
+     fibers take them (measured 4.7e-3: the free fibers' step is the fluid
+     step; sub-steps 0.8 times as long move them by 7e-4).
 """
 
 import os
@@ -46,6 +51,11 @@ ROUGHNESS_OVER_D = 0.05
 # The magnetic pack's rise of mean |z.e_H| over the run: about half and
 # twice the measured 0.058
 ALIGNMENT_RISE = (0.03, 0.12)
+# The sheared dilute pack of 4.: its run, and the departure of the
+# positions with sub-steps for the fibers that need them from those with
+# sub-steps for all, over the largest displacement
+SUB_STEP_END = 0.2
+SUB_STEP_DEPARTURE = 1e-2
 CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
            "frictionLaw coulomb; lubrication %s; outerGap %g; "
            "referenceVelocity %g; }")
@@ -197,8 +207,57 @@ def too_stiff():
     return ok
 
 
+def only_needing_sub_steps():
+    """A sheared dilute pack: the fibers that need sub-steps take them."""
+    histories, taken = [], []
+    for fibers in (("needing", 1), ("all", 1), ("all", 0.8)):
+        case = pack(f"subStep_{fibers[0]}{fibers[1]}", [
+            ("caseParameters", "Uwall", 5e-4),
+            (PROPERTIES, "contact",
+             CONTACT % (2.5e-7, "reynolds", 1e-6, 1e-4)),
+            (PROPERTIES, "initialFibers",
+             "{ type random; volumeFraction 0.01; seed 3; }"),
+            (PROPERTIES, "bodyForce/type", "none"),
+            (PROPERTIES, "history/interval", 1),
+            (PROPERTIES, "subStepFibers", fibers[0]),
+            (PROPERTIES, "subStepFraction", fibers[1]),
+            ("controlDict", "endTime", SUB_STEP_END)])
+        run_solver(case)
+        histories.append(history(case))
+        with open(os.path.join(case, "log.fiberFoam")) as f:
+            taken.append([(int(k), int(n)) for k, n in re.findall(
+                r"taken by (\d+) of (\d+) fibers", f.read())])
+    needing, every, finer = histories
+    n = int(np.sum(every["t"] == every["t"][0]))
+
+    def distance(a, b):
+        # Across the cyclic faces (the box side 0.25 mm) to the nearest
+        d = np.column_stack([a[:, c] - b[:, c] for c in range(3)])
+        d[:, :2] -= 2.5e-4 * np.round(d[:, :2] / 2.5e-4)
+        return np.linalg.norm(d, axis=1)
+
+    def positions(h, rows=slice(None)):
+        return np.column_stack([h[c][rows] for c in ("x", "y", "z")])
+
+    moved = distance(positions(every, slice(-n, None)),
+                     positions(every, slice(None, n))).max()
+    departure = distance(positions(needing), positions(every)).max()
+    finer_steps = distance(positions(finer), positions(every)).max()
+    fraction = max(k / n for k, n in taken[0]) if taken[0] else 1
+    ok = (bool(taken[0]) and not taken[1] and fraction < 0.5
+          and departure < SUB_STEP_DEPARTURE * moved)
+    print(f"sub-steps for the fibers that need them: taken by at most "
+          f"{fraction:.0%} of the fibers (tolerance 50 %); positions within "
+          f"{departure / moved:.2e} of the largest displacement of the "
+          f"every-fiber path (tolerance {SUB_STEP_DEPARTURE:g}; sub-steps "
+          f"0.8 times as long move them by {finer_steps / moved:.2e}): "
+          f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
-    results = [collision(), magnetic_pack(), too_stiff()]
+    results = [collision(), magnetic_pack(), too_stiff(),
+               only_needing_sub_steps()]
     print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
     return 0 if all(results) else 1
 

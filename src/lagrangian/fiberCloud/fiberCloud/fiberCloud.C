@@ -35,6 +35,14 @@ Foam::fiberCloud::orientationSchemeNames
 });
 
 
+const Foam::Enum<Foam::fiberCloud::subStepSelection>
+Foam::fiberCloud::subStepSelectionNames
+({
+    { subStepSelection::all, "all" },
+    { subStepSelection::needing, "needing" },
+});
+
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -610,10 +618,35 @@ void Foam::fiberCloud::addStress
 }
 
 
+void Foam::fiberCloud::selectSubStepping(const scalar dt)
+{
+    DynamicList<label> mine;
+    for (const fiberParticle& p : *this)
+    {
+        const scalar limit =
+            min(contact_->stepLimit(p), magnetic_->stepLimit(p));
+        if (subStepFraction_*limit < dt*(1 - 1e-9))
+        {
+            mine.append(p.id());
+        }
+    }
+    List<labelList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = mine;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    subStepping_.clear();
+    for (const labelList& ids : all)
+    {
+        subStepping_.insert(ids);
+    }
+}
+
+
 void Foam::fiberCloud::evolveFiber
 (
     fiberParticle& p,
     const scalar dt,
+    const scalar dtMove,
     const scalar weight,
     scalar& slip,
     scalar& perpendicularSlip
@@ -673,12 +706,15 @@ void Foam::fiberCloud::evolveFiber
     }
 
     const fiberCore::vector3 w(flow.u - v);
-    slip += w.norm();
-    perpendicularSlip += (w - w.dot(zLaw)*zLaw).norm();
+    slip += weight*w.norm();
+    perpendicularSlip += weight*(w - w.dot(zLaw)*zLaw).norm();
 
     p.U() = toFoam(v);
     p.omega() = toFoam(omega);
-    p.axis() = toFoam(step.axis);
+    p.axis() =
+        dtMove == dt
+      ? toFoam(step.axis)
+      : toFoam(fiberCore::rotateAxis(old.axis, omega, dtMove));
 }
 
 
@@ -714,6 +750,13 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
     box_(mesh_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
     subStepFraction_(dict_.getOrDefault<scalar>("subStepFraction", 1)),
+    subStepFibers_
+    (
+        subStepSelectionNames.getOrDefault
+        (
+            "subStepFibers", dict_, subStepSelection::needing
+        )
+    ),
     wallVelocities_(Zero),
     shearRate_(0),
     state_
@@ -792,7 +835,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
             "fibers", "initialFibers", "hydrodynamics",
             "sampling", "bodyForce", "coupling", "magnetic", "contact",
             "particleInertia", "orientationScheme", "maxSubCycles",
-            "subStepFraction", "history", "writeStress"
+            "subStepFraction", "subStepFibers", "history", "writeStress"
         }
     );
 
@@ -905,13 +948,16 @@ void Foam::fiberCloud::evolve()
     scalar dtSub = dt, smallest = dt, done = 0;
     const char* limitedBy = "";
     scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
+    // The fibers that take the sub-steps after the first (null: all)
+    const labelHashSet* only = nullptr;
     while (left > 0)
     {
         times_.time
         (
-            cloudTimes::magnetic, [&]{ magnetic_->update(subSteps == 0); }
+            cloudTimes::magnetic,
+            [&]{ magnetic_->update(subSteps == 0, only); }
         );
-        times_.time(cloudTimes::contacts, [this]{ contact_->update(); });
+        times_.time(cloudTimes::contacts, [&]{ contact_->update(only); });
         // Each limit, what sets it, and the settings that would relax it
         struct stepLimit
         {
@@ -969,16 +1015,43 @@ void Foam::fiberCloud::evolve()
             smallest = min(smallest, dtSub);
             limitedBy = tightest.name;
         }
+        if
+        (
+            !subSteps && left > 1
+         && subStepFibers_ == subStepSelection::needing
+        )
+        {
+            selectSubStepping(dt);
+            only = &subStepping_;
+        }
         times_.time(cloudTimes::fiberSolves, [&]
         {
             sampling_->update(U_);
             for (fiberParticle& p : *this)
             {
+                // A free fiber solves once for the fluid step and moves on
+                // at those velocities through the sub-steps
+                const bool free = only && !only->found(p.id());
+                if (free && subSteps)
+                {
+                    p.axis() = toFoam
+                    (
+                        fiberCore::rotateAxis
+                        (
+                            toEigen(p.axis()), toEigen(p.omega()), dtSub
+                        )
+                    );
+                    continue;
+                }
+                const scalar dtSolve = free ? dt : dtSub;
                 // The kernels' errors (invalid shape, singular system) name
                 // the quantity; the fiber and the time are added here
                 try
                 {
-                    evolveFiber(p, dtSub, dtSub/dt, slip, perpendicularSlip);
+                    evolveFiber
+                    (
+                        p, dtSolve, dtSub, dtSolve/dt, slip, perpendicularSlip
+                    );
                 }
                 catch (const std::exception& e)
                 {
@@ -1021,7 +1094,8 @@ void Foam::fiberCloud::evolve()
     reduce(forceOnFibers_, sumOp<vector>());
     reduce(torqueOnFibers_, sumOp<vector>());
 
-    const label nSamples = returnReduce(size(), sumOp<label>())*subSteps;
+    // Means over the fibers of their time means over the step
+    const label nSamples = nFibers();
     meanSlip_ = returnReduce(slip, sumOp<scalar>())/max(nSamples, 1);
     meanPerpendicularSlip_ =
         returnReduce(perpendicularSlip, sumOp<scalar>())/max(nSamples, 1);
@@ -1030,7 +1104,13 @@ void Foam::fiberCloud::evolve()
     if (subSteps > 1)
     {
         Info<< "fiberCloud: " << subSteps << " sub-steps, down to " << smallest
-            << " s, for the " << limitedBy << endl;
+            << " s, for the " << limitedBy;
+        if (only)
+        {
+            Info<< ", taken by " << only->size() << " of " << nFibers()
+                << " fibers";
+        }
+        Info<< endl;
     }
     contact_->report();
     magnetic_->report();

@@ -82,6 +82,13 @@ public:
     //- Where the laws are evaluated for the axis update
     static const Enum<fiberCore::orientationScheme> orientationSchemeNames;
 
+    //- Which fibers take the sub-steps: all, or those whose own limits
+    //  (their contacts', their pole pairs', the field torque's) ask for
+    //  them, the rest taking the fluid step
+    enum class subStepSelection { all, needing };
+
+    static const Enum<subStepSelection> subStepSelectionNames;
+
 
 private:
 
@@ -125,6 +132,11 @@ private:
 
         //- The sub-step as a fraction of the tightest step limit
         scalar subStepFraction_;
+
+        //- Which fibers take the sub-steps, and this step's (by id, of
+        //  every processor) where not all
+        subStepSelection subStepFibers_;
+        labelHashSet subStepping_;
 
         //- The walls' velocities (bottom, top) and their shear rate
         FixedList<vector, 2> wallVelocities_;
@@ -202,17 +214,23 @@ private:
             const scalar weight
         );
 
-        //- Solve one fiber's velocities, rotate its axis, keep it off the
-        //  walls, deposit its reaction on the fluid and add its stress
-        //  (a sub-step dt of the fluid step, deposit and stress weighted)
+        //- Solve one fiber's velocities over dt, rotate its axis for the
+        //  move it takes now (dtMove, at most dt), keep it off the walls,
+        //  deposit its reaction on the fluid and add its stress (over a
+        //  sub-step dt of the fluid step, deposit and stress weighted)
         void evolveFiber
         (
             fiberParticle& p,
             const scalar dt,
+            const scalar dtMove,
             const scalar weight,
             scalar& slip,
             scalar& perpendicularSlip
         );
+
+        //- Collect in subStepping_ the fibers whose own step limits, at
+        //  the sub-step fraction, are below the fluid step dt
+        void selectSubStepping(const scalar dt);
 
 
 public:

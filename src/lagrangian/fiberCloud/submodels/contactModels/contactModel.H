@@ -34,6 +34,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "fiberSubmodel.H"
 #include "fiberMotionSystem.H"
+#include "HashSet.H"
 #include "vector.H"
 #include "FixedList.H"
 
@@ -104,8 +105,15 @@ public:
         //- The largest cloud time step the contact stiffness allows
         virtual scalar maxDeltaT() const = 0;
 
-        //- Collect the neighbours' old states for this (sub)step
-        virtual void update() = 0;
+        //- Collect the neighbours' old states for this (sub)step; only:
+        //  the fibers whose contacts are needed (every fiber's are the
+        //  neighbours'), null: all
+        virtual void update(const labelHashSet* only) = 0;
+
+        //- A fiber's own step limit at the last update that included it:
+        //  its contacts', and a lone contact's where one may form within
+        //  the fluid step (GREAT: neither)
+        virtual scalar stepLimit(const fiberParticle& p) const = 0;
 
         //- Add a fiber's contacts to its motion system, their friction
         //  resistances times frictionScale

@@ -60,8 +60,13 @@ public:
             return GREAT;
         }
 
-        virtual void update()
+        virtual void update(const labelHashSet*)
         {}
+
+        virtual scalar stepLimit(const fiberParticle&) const
+        {
+            return GREAT;
+        }
 
         virtual void addTo
         (

@@ -212,6 +212,15 @@ Foam::contactModels::roughContact::roughContact
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::scalar Foam::contactModels::roughContact::stepLimit
+(
+    const fiberParticle& p
+) const
+{
+    return fiberLimits_[p.id()];
+}
+
+
 Foam::scalar Foam::contactModels::roughContact::maxDeltaT() const
 {
     if (!contactsNear_)
@@ -255,7 +264,7 @@ void Foam::contactModels::roughContact::setForceScale()
 }
 
 
-void Foam::contactModels::roughContact::update()
+void Foam::contactModels::roughContact::update(const labelHashSet* only)
 {
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     setForceScale();
@@ -316,9 +325,22 @@ void Foam::contactModels::roughContact::update()
     };
     contactsNear_ = false;
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
+    const scalar lone = fiberCore::loneContactStepLimit
+    (
+        shape_, cloud_.fluidViscosity(), stiffness(), cloud_.particleInertia()
+    );
+    if (!only)
+    {
+        fiberLimits_.clear();
+    }
     for (label k = 0; k < nLocal; ++k)
     {
+        if (only && !only->found(ids_[k]))
+        {
+            continue;
+        }
         const fiberCore::bodyState& i = states_[k];
+        bool mayForm = false;
         std::vector<label>& list = near_(ids_[k]);
         std::vector<fiberCore::contactPoint> contacts;
         for (const int m : bins_->neighbours(i.centre))
@@ -344,7 +366,7 @@ void Foam::contactModels::roughContact::update()
                 smallestGap_ = min(smallestGap_, gap/i.diameter);
                 touching_ += gap < parameters_.roughness;
             }
-            contactsNear_ = contactsNear_
+            mayForm = mayForm
              || gap < parameters_.roughness + closing(i) + closing(j);
             if (gap < engaged && closest.g.norm() > 0)
             {
@@ -361,8 +383,7 @@ void Foam::contactModels::roughContact::update()
             const scalar gap = min(z - cloud_.box().zMin(),
                 cloud_.box().zMax() - z) - 0.5*i.diameter;
             smallestGap_ = min(smallestGap_, gap/i.diameter);
-            contactsNear_ = contactsNear_
-             || gap < parameters_.roughness + closing(i);
+            mayForm = mayForm || gap < parameters_.roughness + closing(i);
             if (gap < engaged)
             {
                 const scalar side =
@@ -376,15 +397,14 @@ void Foam::contactModels::roughContact::update()
             }
         }
         mostContacts = max(mostContacts, label(contacts.size()));
-        stepLimit_ = min
+        const scalar own = fiberCore::contactStepLimit
         (
-            stepLimit_,
-            fiberCore::contactStepLimit
-            (
-                shape_, i.axis, cloud_.fluidViscosity(), stiffness(),
-                contacts, cloud_.particleInertia()
-            )
+            shape_, i.axis, cloud_.fluidViscosity(), stiffness(), contacts,
+            cloud_.particleInertia()
         );
+        stepLimit_ = min(stepLimit_, own);
+        contactsNear_ = contactsNear_ || mayForm;
+        fiberLimits_.set(ids_[k], mayForm ? min(own, lone) : own);
     }
     mostContacts_ = returnReduce(mostContacts, maxOp<label>());
     reduce(stepLimit_, minOp<scalar>());

@@ -129,6 +129,9 @@ class roughContact
         //  gaps against their speeds; true before the first update)
         bool contactsNear_;
 
+        //- Each local fiber's own step limit (stepLimit()), by id
+        HashTable<scalar, label, Hash<label>> fiberLimits_;
+
 
     // Private Member Functions
 
@@ -163,7 +166,9 @@ public:
 
         virtual scalar maxDeltaT() const;
 
-        virtual void update();
+        virtual void update(const labelHashSet* only);
+
+        virtual scalar stepLimit(const fiberParticle& p) const;
 
         virtual void addTo
         (

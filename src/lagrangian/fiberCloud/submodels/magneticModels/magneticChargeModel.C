@@ -295,7 +295,11 @@ void Foam::magneticModels::magneticChargeModel::fetchArrivedHeld
 }
 
 
-void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
+void Foam::magneticModels::magneticChargeModel::update
+(
+    const bool fluidStep,
+    const labelHashSet* only
+)
 {
     List<fiberRecord> records(cloud_.size());
     label i = 0;
@@ -308,10 +312,14 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
     {
         fibers.push_back(r.magnetic());
     }
-    List<fiberCore::magneticFiber> mine(records.size());
-    forAll(records, k)
+    // The local fibers whose actions are needed
+    DynamicList<fiberCore::magneticFiber> mine(records.size());
+    for (const fiberRecord& r : records)
     {
-        mine[k] = records[k].magnetic();
+        if (!only || only->found(r.id))
+        {
+            mine.append(r.magnetic());
+        }
     }
 
     if (fluidStep)
@@ -343,7 +351,10 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
         fetchArrivedHeld(mine);
     }
 
-    forces_.clear();
+    if (!only)
+    {
+        forces_.clear();
+    }
     stiffestPair_ = 0;
     const bool check = checkCutoff_ && settings_.cutoff > 0;
     scalar error = 0, scale = 0;
@@ -354,7 +365,10 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
         evaluations_ += action.evaluations;
         if (holding)
         {
+            // The stiffness of the pairs summed at each sub-step
+            const scalar stiffness = action.stiffness;
             action += held_[f.id];
+            action.stiffness = stiffness;
             if (checkHeldPairs_)
             {
                 const fiberCore::vector3 exact
@@ -365,7 +379,7 @@ void Foam::magneticModels::magneticChargeModel::update(const bool fluidStep)
                 heldScale_ = max(heldScale_, exact.norm());
             }
         }
-        forces_.insert(f.id, action);
+        forces_.set(f.id, action);
         if (check)
         {
             const fiberCore::vector3 direct(sum.actionOn(f, {0, 0}).force);
@@ -417,6 +431,15 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::stepLimitOfPairs
     (
         shape_, cloud_.fluidViscosity(), stiffness, cloud_.particleInertia()
     );
+}
+
+
+Foam::scalar Foam::magneticModels::magneticChargeModel::stepLimit
+(
+    const fiberParticle& p
+) const
+{
+    return min(maxDeltaT(), stepLimitOfPairs(forces_[p.id()].stiffness));
 }
 
 

@@ -186,7 +186,9 @@ public:
 
         virtual scalar largestFieldTorque() const;
 
-        virtual void update(bool fluidStep);
+        virtual void update(bool fluidStep, const labelHashSet* only);
+
+        virtual scalar stepLimit(const fiberParticle& p) const;
 
         virtual void report() const;
 

@@ -38,6 +38,7 @@ SourceFiles
 #include "fiberMotionSystem.H"
 #include "vector.H"
 #include "FixedList.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -108,8 +109,15 @@ public:
         virtual scalar largestFieldTorque() const = 0;
 
         //- Gather the sources at a sub-step; fluidStep: the first of a
-        //  fluid step, where the pairs held over the step are refreshed
-        virtual void update(bool fluidStep) = 0;
+        //  fluid step, where the pairs held over the step are refreshed;
+        //  only: the fibers whose actions are needed (every fiber is a
+        //  source), null: all
+        virtual void update(bool fluidStep, const labelHashSet* only) = 0;
+
+        //- A fiber's own step limit at the last update that included it:
+        //  of its stiffest pole pair summed at each sub-step, and of the
+        //  field torque (GREAT: neither)
+        virtual scalar stepLimit(const fiberParticle& p) const = 0;
 
         //- Log the step's pole-pole evaluations
         virtual void report() const = 0;

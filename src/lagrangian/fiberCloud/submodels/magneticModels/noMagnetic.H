@@ -74,8 +74,13 @@ public:
             return 0;
         }
 
-        virtual void update(bool)
+        virtual void update(bool, const labelHashSet*)
         {}
+
+        virtual scalar stepLimit(const fiberParticle&) const
+        {
+            return GREAT;
+        }
 
         virtual void report() const
         {}
