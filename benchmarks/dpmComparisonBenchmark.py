@@ -27,15 +27,16 @@ evaluations is printed as a multiple of that.
 
 What the approximations cost: every fiber's position and axis after the
 steps against the exact path's (subStepFibers all, nearRadius 0), as the
-largest |x - x_exact|/l and |z - z_exact|, beside the largest
-displacement over l; and the held pairs' largest force error of a step
+largest |x - x_exact|/l and |z - z_exact|, beside the mean speed times
+the run's time over l (the histories record the last step alone, which
+the timings leave out); and the held pairs' largest force error of a step
 against the exact per-sub-step sum (checkHeldPairs, in a run of its own).
 
 A benchmark, not a test: it prints figures and passes no verdict. The
 machine's other load moves the times; the ratios, measured in the same
 rounds, move less.
 
-Usage: benchmarks/dpmComparisonBenchmark.py [--rounds 2] [--steps 4]
+Usage: benchmarks/dpmComparisonBenchmark.py [--rounds 2] [--steps 5]
            [--dpm-steps 30] [--fibers 24750]
 """
 
@@ -132,6 +133,7 @@ def fiber_run(name, scene, steps, number, check=False):
              (PROPERTIES, "fibers/diameter", LENGTH / 10),
              (PROPERTIES, "subStepFibers", fibers),
              (PROPERTIES, "history/fibers", "all"),
+             (PROPERTIES, "history/interval", steps),
              ("caseParameters", "Uwall", side)]
     if cutoff:
         extra.append((PROPERTIES, "magnetic", MAGNETIC.format(
@@ -141,42 +143,45 @@ def fiber_run(name, scene, steps, number, check=False):
         log = f.read()
     sub = [int(n) for n in re.findall(r"fiberCloud: (\d+) sub-steps", log)]
     parts = {c: np.mean([float(v) for v in re.findall(
-        r"fiberCloud: times .*?" + c + r" ([0-9.eE+-]+)", log)][1:])
+        r"fiberCloud: times .*?" + c + r" ([0-9.eE+-]+)", log)][1:-1])
         for c in COMPONENTS}
     counts = re.findall(r"magnetic: ([0-9.eE+-]+) pole-pole evaluations"
                         r"[^,\n]*(?:, and ([0-9.eE+-]+) of the pairs)?", log)
     evaluations = sum(float(c or 0) for c in counts[-1]) if counts else 0
     errors = [float(e) for e in re.findall(
         r"held pairs' force error ([0-9.eE+-]+)", log)]
-    return (np.mean(step_times(log)), np.median(sub) if sub else 1, parts,
-            evaluations, max(errors) if errors else None)
+    # The last step records every fiber's history: left out of the timing
+    return (np.mean(step_times(log)[:-1]), np.median(sub) if sub else 1,
+            parts, evaluations, max(errors) if errors else None)
 
 
 def departure(name, exact, side):
     """Largest |x - x_exact|/l and |z - z_exact| of every fiber at the last
-    step, and the largest displacement over l (exact path)."""
+    step (the histories record it alone)."""
     a, b = (read_history(os.path.join(
         case_dir(n), "postProcessing/fiberCloud/0/fiberHistory.dat"))
         for n in (name, exact))
-    last = a["t"] == a["t"].max()
-    first = b["t"] == b["t"].min()
-    order = [np.argsort(h["fiberId"][m]) for h, m in ((a, last), (b, last))]
+    order = [np.argsort(h["fiberId"]) for h in (a, b)]
 
-    def at(h, mask, k, columns):
-        return np.column_stack([h[c][mask] for c in columns])[k]
+    def at(h, k, columns):
+        return np.column_stack([h[c] for c in columns])[k]
 
     position = ("x", "y", "z")
     axis = ("axis_x", "axis_y", "axis_z")
-    dx = at(a, last, order[0], position) - at(b, last, order[1], position)
-    dz = at(a, last, order[0], axis) - at(b, last, order[1], axis)
-    start = at(b, first, np.argsort(b["fiberId"][first]), position)
-    moved = at(b, last, order[1], position) - start
-    # Periodic wraps are whole box sides; a fiber moves far less
-    for d in (dx, moved):
-        d[:, :2] -= side * np.round(d[:, :2] / side)
+    dx = at(a, order[0], position) - at(b, order[1], position)
+    dz = at(a, order[0], axis) - at(b, order[1], axis)
+    # Across the cyclic faces to the nearest
+    dx[:, :2] -= side * np.round(dx[:, :2] / side)
     return (np.linalg.norm(dx, axis=1).max() / LENGTH,
-            np.linalg.norm(dz, axis=1).max(),
-            np.linalg.norm(moved, axis=1).max() / LENGTH)
+            np.linalg.norm(dz, axis=1).max())
+
+
+def travel(name, steps):
+    """The mean fiber speed (the log's last mean |U|) times the run's
+    time, over l: the scale of the departures."""
+    with open(os.path.join(case_dir(name), "log.fiberFoam")) as f:
+        speeds = re.findall(r"fibers, mean \|U\| ([0-9.eE+-]+)", f.read())
+    return float(speeds[-1]) * steps * 0.005 / LENGTH
 
 
 def coulomb_rate():
@@ -196,8 +201,8 @@ def coulomb_rate():
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--rounds", type=int, default=2)
-    parser.add_argument("--steps", type=int, default=4,
-                        help="fiberFoam steps per scene")
+    parser.add_argument("--steps", type=int, default=5,
+                        help="fiberFoam steps per scene (at least 3)")
     parser.add_argument("--dpm-steps", type=int, default=30)
     parser.add_argument("--fibers", type=int, default=24750)
     args = parser.parse_args()
@@ -261,15 +266,16 @@ def main():
     print(f"\nwhat the approximations cost, after {args.steps} steps, "
           "against the exact path")
     print(f"{'scene':>26} {'speed-up':>9} {'max |dx|/l':>11} "
-          f"{'max |dz|':>9} {'max displacement/l':>19}")
+          f"{'max |dz|':>9} {'mean |U| t/l':>13}")
     for scene, (_, _, _, _, exact) in SCENES.items():
         if exact:
-            dx, dz, moved = departure(names[scene], names[exact],
-                                      box_side(args.fibers))
+            dx, dz = departure(names[scene], names[exact],
+                               box_side(args.fibers))
+            moved = travel(names[exact], args.steps)
             speed = np.median([r[0] for r in fibers[exact]]) / np.median(
                 [r[0] for r in fibers[scene]])
             print(f"{scene:>26} {speed:9.2f} {dx:11.2e} {dz:9.2e} "
-                  f"{moved:19.3f}")
+                  f"{moved:13.3f}")
     print(f"held pairs' largest force error of a step, over the largest "
           f"force: {held:.2e}" if held is not None else
           "held pairs' force error: not logged")

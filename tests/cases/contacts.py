@@ -25,10 +25,11 @@
      now takes at least a resting fiber's own load, but not the weight of
      the fibers above it.)
   4. A sheared pack at 1 % (subStepFibers needing against all): under half
-     the fibers take the sub-steps (measured 23 %), and every position
-     stays within 1 % of the largest displacement of the path where all
-     fibers take them (measured 4.7e-3: the free fibers' step is the fluid
-     step; sub-steps 0.8 times as long move them by 7e-4).
+     the fibers take the sub-steps (measured 24 %), and every position
+     stays within 1e-3 of the largest displacement of the path where all
+     fibers take them (measured 1.1e-5; sub-steps 0.8 times as long move
+     them by 7e-4; before pairs within lubrication's reach took the
+     sub-steps, 4.7e-3).
 """
 
 import os
@@ -55,7 +56,7 @@ ALIGNMENT_RISE = (0.03, 0.12)
 # positions with sub-steps for the fibers that need them from those with
 # sub-steps for all, over the largest displacement
 SUB_STEP_END = 0.2
-SUB_STEP_DEPARTURE = 1e-2
+SUB_STEP_DEPARTURE = 1e-3
 CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
            "frictionLaw coulomb; lubrication %s; outerGap %g; "
            "referenceVelocity %g; }")

@@ -306,7 +306,9 @@ void Foam::contactModels::roughContact::update(const labelHashSet* only)
     // Contacts within a roughness of the normal law's reach count for the
     // step limit; a lone contact's limit holds where one may form within
     // the fluid step at the bodies' present speeds, or at the speed the
-    // body force drives them to (fibers that start at rest and settle)
+    // body force drives them to (fibers that start at rest and settle),
+    // or at the walls' shear rate across the fiber and turning it (fibers
+    // that start at rest in the shear)
     const scalar engaged = 2*parameters_.roughness;
     const scalar dt = cloud_.mesh().time().deltaTValue();
     const fiberCore::vector3 along(0, 0, 1);
@@ -315,12 +317,13 @@ void Foam::contactModels::roughContact::update(const labelHashSet* only)
         fiberCore::spheroidDrag(shape_, cloud_.fluidViscosity())
        .translation(along)*along
     );
+    const scalar shearRate = cloud_.shearRate();
     auto closing = [&](const fiberCore::bodyState& b)
     {
         return dt*
         (
             max(b.v.norm(), settling)
-          + 0.5*(b.length + b.diameter)*b.omega.norm()
+          + 0.5*(b.length + b.diameter)*max(b.omega.norm(), shearRate)
         );
     };
     contactsNear_ = false;
@@ -366,7 +369,8 @@ void Foam::contactModels::roughContact::update(const labelHashSet* only)
                 smallestGap_ = min(smallestGap_, gap/i.diameter);
                 touching_ += gap < parameters_.roughness;
             }
-            mayForm = mayForm
+            // Pairs within lubrication's reach are near contact too
+            mayForm = mayForm || gap < range
              || gap < parameters_.roughness + closing(i) + closing(j);
             if (gap < engaged && closest.g.norm() > 0)
             {
