@@ -210,11 +210,18 @@ void fiberCore::periodicPoleSum::setFibers
     const double cutoff = settings_.cutoff;
     if (cutoff > 0 && cutoff < 0.5*std::min(L_(0), L_(1)))
     {
+        // Bins no smaller than a fiber's share of the box: a tiny cut-off
+        // (a small nearRadius) would otherwise make millions of empty bins
+        const double share = std::cbrt
+        (
+            L_.prod()/std::max<std::size_t>(fibers_.size(), 1)
+        );
         bins_.reset
         (
             new periodicBins
             (
-                origin_, L_, cutoff/binReach, {true, true, false}
+                origin_, L_, std::max(cutoff/binReach, share),
+                {true, true, false}
             )
         );
         std::vector<std::size_t> bin;

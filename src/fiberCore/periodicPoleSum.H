@@ -114,8 +114,9 @@ class periodicPoleSum
     //  bottom wall and above the top wall
     static constexpr int nGroups = 3;
 
-    //- The cell list's bins are a cut-off over binReach wide, and a
-    //  fiber's partners lie within binReach bins of its own
+    //- The cell list's bins are a cut-off over binReach wide (or a
+    //  fiber's share of the box, where that is wider), and a fiber's
+    //  partners lie within binReach bins of its own
     static constexpr int binReach = 2;
 
 
