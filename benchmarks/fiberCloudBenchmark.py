@@ -11,11 +11,17 @@ With --contacts: the cost of roughContact (neighbour search, halo and
 laws) against N at a fixed volume fraction of 1% (the box grows with N),
 from the cloud's time with contacts minus without, per fiber and cloud
 sub-step, and the fitted exponent of cost against N (1 for a cell list).
+With --scale: the full physics (hydrodynamics, roughContact, magnetic
+charges with wall images, a 50 um cut-off and the pairs 40 um or more
+apart held over the sub-steps; one-way, 1 %, the box grown with N), the
+cloud's time per fiber-step against N, the fitted exponent, and the
+memory per fiber: the solver's peak resident memory over that of the
+same case without fibers, over N.
 
 A benchmark, not a test: it prints figures and passes no verdict.
 
 Usage: benchmarks/fiberCloudBenchmark.py [--cells 16] [--steps 20]
-           [--numbers 1000 10000 100000] [--contacts]
+           [--numbers 1000 10000 100000] [--contacts | --scale]
 """
 
 import argparse
@@ -27,6 +33,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.foamFields import run as foam_run  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TEMPLATE = os.path.join(os.environ["FIBERFOAM_DIR"], "tests/cases/fiberBox")
@@ -45,9 +52,10 @@ def step_times(log):
 
 
 def run(name, cells, steps, number, coupling, contact="{ type none; }",
-        side=1e-3, extra=()):
+        side=1e-3, extra=(), peak_memory=False):
     """Run the scene; the cloud's time over the steps after the first, the
-    whole time over them, and the last step's sub-steps."""
+    whole time over them, and the last step's sub-steps. With peak_memory
+    the solver's peak resident memory [kB] goes to log.peakMemory."""
     entries = [
         ("caseParameters", "Lx", side), ("caseParameters", "Ly", side),
         ("caseParameters", "Lz", side),
@@ -66,7 +74,11 @@ def run(name, cells, steps, number, coupling, contact="{ type none; }",
          f"{{ type {'random' if number else 'none'}; number {number}; "
          "seed 1; }")] + list(extra)
     case = make_case(TEMPLATE, os.path.join(HERE, "runs", name), entries)
-    run_solver(case)
+    if peak_memory:
+        foam_run(case, "/usr/bin/time", "-f", "%M", "-o", "log.peakMemory",
+                 "fiberFoam", log="log.fiberFoam")
+    else:
+        run_solver(case)
     with open(os.path.join(case, "log.fiberFoam")) as f:
         log = f.read()
     cloud = sum(float(t) for t in re.findall(r"took ([0-9.eE+-]+) s", log))
@@ -85,9 +97,12 @@ def main():
                         default=(1000, 10000, 100000))
 
     parser.add_argument("--contacts", action="store_true")
+    parser.add_argument("--scale", action="store_true")
     args = parser.parse_args()
     if args.contacts:
         return contact_scaling(args)
+    if args.scale:
+        return full_scaling(args)
 
     _, fluid, _ = run("fluidOnly", args.cells, args.steps, 0, "oneWay")
     per_step_fluid = fluid / (args.steps - 1)
@@ -125,6 +140,46 @@ def contact_scaling(args):
     slope = np.polyfit(np.log(args.numbers), np.log(costs), 1)[0]
     print(f"fitted exponent of contact cost per step against N: {slope:.2f}"
           " (sub-steps included)")
+    return 0
+
+
+MAGNETIC = ("{ type magneticCharges; H0 1000; direction (0 0 1); "
+            "magnetisation { type saturating; susceptibility 1000; "
+            "saturation 1.7e6; } fieldTorque true; periodicShells 0; "
+            "wallImages true; reflections 1; cutoff 5e-5; nearRadius 4e-5; }")
+
+
+def peak_memory(case):
+    """The solver's peak resident memory [bytes], from its log."""
+    with open(os.path.join(case, "log.peakMemory")) as f:
+        return 1024 * int(f.read().split()[-1])
+
+
+def full_scaling(args):
+    """Full physics against N at 1 %: time and memory per fiber."""
+    print(f"full physics, one-way, volume fraction 1%, {args.cells}^3 "
+          f"cells, {args.steps} steps")
+    print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} "
+          f"{'cloud us/fiber-step':>20} {'memory/fiber [B]':>17}")
+    costs = []
+    for number in args.numbers:
+        side = (number * np.pi * 2e-6**2 * 2e-5 / 4 / 0.01) ** (1 / 3)
+        memory = []
+        for n in (0, number):
+            cloud, _, sub = run(
+                f"S{number}_{n}", args.cells, args.steps, n, "oneWay",
+                CONTACT, side, [(PROPERTIES, "magnetic", MAGNETIC)],
+                peak_memory=True)
+            memory.append(peak_memory(os.path.join(HERE, "runs",
+                                                   f"S{number}_{n}")))
+        cost = cloud / (args.steps - 1) / number
+        costs.append(cost)
+        print(f"{number:8d} {1e6 * side:9.0f} {sub:9d} {1e6 * cost:20.2f} "
+              f"{(memory[1] - memory[0]) / number:17.0f}", flush=True)
+    slope = np.polyfit(np.log(args.numbers),
+                       np.log(np.array(costs) * args.numbers), 1)[0]
+    print(f"fitted exponent of the cloud's cost per step against N: "
+          f"{slope:.3f}")
     return 0
 
 

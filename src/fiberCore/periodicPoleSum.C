@@ -27,7 +27,8 @@ void fiberCore::periodicPoleSum::addSourcesOf
     (
         f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
     );
-    std::vector<magneticPole> images;
+    std::vector<magneticPole>& images = images_;
+    images.clear();
     if (settings_.wallImages)
     {
         for (const magneticPole& pole : poles)
@@ -194,7 +195,8 @@ fiberCore::periodicPoleSum::periodicPoleSum
 :
     settings_(settings),
     origin_(origin),
-    L_(L)
+    L_(L),
+    binSize_(0)
 {}
 
 
@@ -206,7 +208,6 @@ void fiberCore::periodicPoleSum::setFibers
 )
 {
     fibers_ = fibers;
-    bins_.reset();
     const double cutoff = settings_.cutoff;
     if (cutoff > 0 && cutoff < 0.5*std::min(L_(0), L_(1)))
     {
@@ -216,14 +217,15 @@ void fiberCore::periodicPoleSum::setFibers
         (
             L_.prod()/std::max<std::size_t>(fibers_.size(), 1)
         );
-        bins_.reset
-        (
-            new periodicBins
+        const double binSize = std::max(cutoff/binReach, share);
+        if (!bins_ || binSize != binSize_)
+        {
+            binSize_ = binSize;
+            bins_.reset
             (
-                origin_, L_, std::max(cutoff/binReach, share),
-                {true, true, false}
-            )
-        );
+                new periodicBins(origin_, L_, binSize, {true, true, false})
+            );
+        }
         std::vector<std::size_t> bin;
         for (const magneticFiber& f : fibers_)
         {

@@ -143,6 +143,12 @@ class periodicPoleSum
         std::unique_ptr<periodicBins> bins_;
         std::vector<std::size_t> binStart_;
 
+        //- The bins' smallest size asked for when they were made
+        double binSize_;
+
+        //- Room for a fiber's wall images, kept between fibers
+        mutable std::vector<magneticPole> images_;
+
 
     // Private member functions
 

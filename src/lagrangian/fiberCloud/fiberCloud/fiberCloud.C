@@ -618,6 +618,32 @@ void Foam::fiberCloud::addStress
 }
 
 
+void Foam::fiberCloud::orderByCell()
+{
+    DynamicList<fiberParticle*> fibers(size());
+    for (fiberParticle& p : *this)
+    {
+        fibers.append(&p);
+    }
+    for (fiberParticle* p : fibers)
+    {
+        remove(p);
+    }
+    std::stable_sort
+    (
+        fibers.begin(), fibers.end(),
+        [](const fiberParticle* a, const fiberParticle* b)
+        {
+            return a->cell() < b->cell();
+        }
+    );
+    for (fiberParticle* p : fibers)
+    {
+        addParticle(p);
+    }
+}
+
+
 void Foam::fiberCloud::selectSubStepping(const scalar dt)
 {
     DynamicList<label> mine;
@@ -931,6 +957,7 @@ void Foam::fiberCloud::evolve()
     const scalar dt = mesh_.time().deltaTValue();
     const clockValue start(clockValue::now());
 
+    orderByCell();
     coupling_->clear();
     if (stress_.valid())
     {

@@ -228,6 +228,10 @@ private:
             scalar& perpendicularSlip
         );
 
+        //- Order the fibers by their cell, so that neighbours lie
+        //  together in memory for the sampling and the pair updates
+        void orderByCell();
+
         //- Collect in subStepping_ the fibers whose own step limits, at
         //  the sub-step fraction, are below the fluid step dt
         void selectSubStepping(const scalar dt);

@@ -183,21 +183,29 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-fiberCore::periodicPoleSum
+const fiberCore::periodicPoleSum&
 Foam::magneticModels::magneticChargeModel::sumOf
 (
+    std::unique_ptr<fiberCore::periodicPoleSum>& sum,
     const std::vector<fiberCore::magneticFiber>& fibers,
     const scalar cutoff
 ) const
 {
-    fiberCore::poleSumSettings settings(settings_);
-    settings.cutoff = cutoff;
-    fiberCore::periodicPoleSum sum
-    (
-        settings, toEigen(cloud_.box().origin()), toEigen(cloud_.box().L())
-    );
-    sum.setFibers(fibers);
-    return sum;
+    if (!sum)
+    {
+        fiberCore::poleSumSettings settings(settings_);
+        settings.cutoff = cutoff;
+        sum.reset
+        (
+            new fiberCore::periodicPoleSum
+            (
+                settings, toEigen(cloud_.box().origin()),
+                toEigen(cloud_.box().L())
+            )
+        );
+    }
+    sum->setFibers(fibers);
+    return *sum;
 }
 
 
@@ -307,8 +315,10 @@ void Foam::magneticModels::magneticChargeModel::update
     {
         records[i++] = fiberRecord(p);
     }
+    const List<fiberRecord> every(allProcessors(records));
     std::vector<fiberCore::magneticFiber> fibers;
-    for (const fiberRecord& r : allProcessors(records))
+    fibers.reserve(every.size());
+    for (const fiberRecord& r : every)
     {
         fibers.push_back(r.magnetic());
     }
@@ -333,15 +343,11 @@ void Foam::magneticModels::magneticChargeModel::update
     // than nearRadius with the rest held; the whole sum, where needed
     const bool holding = nearRadius_ > 0;
     const scalar reach = holding ? nearRadius_ : settings_.cutoff;
-    const fiberCore::periodicPoleSum sum(sumOf(fibers, reach));
-    std::unique_ptr<fiberCore::periodicPoleSum> whole;
-    if (holding && (fluidStep || checkHeldPairs_))
-    {
-        whole.reset
-        (
-            new fiberCore::periodicPoleSum(sumOf(fibers, settings_.cutoff))
-        );
-    }
+    const fiberCore::periodicPoleSum& sum = sumOf(sum_, fibers, reach);
+    const fiberCore::periodicPoleSum* whole =
+        holding && (fluidStep || checkHeldPairs_)
+      ? &sumOf(wholeSum_, fibers, settings_.cutoff)
+      : nullptr;
     if (holding && fluidStep)
     {
         holdFarPairs(*whole, mine);

@@ -111,6 +111,11 @@ class magneticChargeModel
         //- The pole forces' action on the local fibers, by id
         HashTable<fiberCore::poleAction, label, Hash<label>> forces_;
 
+        //- The sum of the pairs taken at every sub-step, and the whole
+        //  sum where pairs are held
+        std::unique_ptr<fiberCore::periodicPoleSum> sum_;
+        std::unique_ptr<fiberCore::periodicPoleSum> wholeSum_;
+
         //- The held pairs' share of it, summed at the fluid step's start
         HashTable<fiberCore::poleAction, label, Hash<label>> held_;
 
@@ -140,9 +145,11 @@ class magneticChargeModel
         scalar stepLimitOfPairs(const scalar stiffness) const;
 
         //- The pole sum over the fibers, its cell list for pairs within
-        //  the given cut-off
-        fiberCore::periodicPoleSum sumOf
+        //  the given cut-off; made at the first update, kept (with the
+        //  room of its arrays) for the next
+        const fiberCore::periodicPoleSum& sumOf
         (
+            std::unique_ptr<fiberCore::periodicPoleSum>& sum,
             const std::vector<fiberCore::magneticFiber>& fibers,
             const scalar cutoff
         ) const;
