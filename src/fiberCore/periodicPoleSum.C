@@ -39,26 +39,36 @@ void fiberCore::periodicPoleSum::addSourcesOf
             );
         }
     }
-    // Images lie beyond one wall or the other
+    // Each pole's charges by kind: the pole itself, and its images below
+    // and above, mirrored (the charge reversed) or translated
     const double middle = zMin() + 0.5*L_(2);
-    for (int g = 0; g < nGroups; ++g)
+    const std::size_t perPole = images.size()/2;
+    for (int b = 0; b < 2; ++b)
     {
-        first.push_back(sources.size());
-        if (g == 0 && real)
+        for (int k = 0; k < nKinds; ++k)
         {
-            for (const magneticPole& pole : poles)
-            {
-                sources.push_back({pole.position - f.centre, pole.charge});
-            }
-        }
-        for (const magneticPole& image : images)
-        {
-            if (g == 1 + (image.position(2) > middle))
+            first.push_back(sources.size());
+            if (k == real_ && real)
             {
                 sources.push_back
                 (
-                    {image.position - f.centre, image.charge}
+                    {poles[b].position - f.centre, poles[b].charge}
                 );
+            }
+            for (std::size_t m = b*perPole; m < (b + 1)*perPole; ++m)
+            {
+                const magneticPole& image = images[m];
+                const bool above = image.position(2) > middle;
+                const bool mirrored =
+                    image.charge*poles[b].charge < 0
+                 || (image.charge == 0 && (m - b*perPole) % 2 == 0);
+                if (k == kindOf(above, mirrored))
+                {
+                    sources.push_back
+                    (
+                        {image.position - f.centre, image.charge}
+                    );
+                }
             }
         }
     }
@@ -82,26 +92,23 @@ fiberCore::vector3 fiberCore::periodicPoleSum::minimumImage
 }
 
 
-void fiberCore::periodicPoleSum::addSources
+void fiberCore::periodicPoleSum::forcesOf
 (
-    const magneticFiber& f,
     const std::array<magneticPole, 2>& poles,
+    const double radius,
     const magneticPole* sources,
     const std::size_t* first,
     const vector3& c,
-    poleAction& action
+    rangeForces& forces
 ) const
 {
-    // Each group's forces on the two poles, summed in locals, which the
-    // compiler keeps in registers
-    const double radius = 0.5*f.diameter;
-    double stiffness = action.stiffness;
-    std::array<vector3, 2> onPole{vector3::Zero(), vector3::Zero()};
-    std::array<vector3, nGroups> ofGroup;
-    for (int g = 0; g < nGroups; ++g)
+    // Summed in locals, which the compiler keeps in registers
+    double stiffness = 0;
+    forces.onPole = {vector3::Zero(), vector3::Zero()};
+    for (int r = 0; r < nRanges; ++r)
     {
         vector3 F0(vector3::Zero()), F1(vector3::Zero());
-        for (std::size_t b = first[g]; b < first[g + 1]; ++b)
+        for (std::size_t b = first[r]; b < first[r + 1]; ++b)
         {
             const magneticPole charge
             {
@@ -110,25 +117,91 @@ void fiberCore::periodicPoleSum::addSources
             F0 += magneticCharges::coulomb(poles[0], charge, radius, stiffness);
             F1 += magneticCharges::coulomb(poles[1], charge, radius, stiffness);
         }
-        onPole[0] += F0;
-        onPole[1] += F1;
-        ofGroup[g] = F0 + F1;
+        forces.onPole[0] += F0;
+        forces.onPole[1] += F1;
+        forces.ofRange[r] = F0 + F1;
     }
+    forces.stiffness = stiffness;
+    forces.evaluations = 2*(first[nRanges] - first[0]);
+}
 
+
+void fiberCore::periodicPoleSum::addTo
+(
+    const magneticFiber& f,
+    const std::array<magneticPole, 2>& poles,
+    const rangeForces& forces,
+    const vector3& c,
+    poleAction& action
+) const
+{
     // The stress: the pair's force over half the centres' separation, an
     // image's against its wall over the fiber's distance from the wall
-    action.force += onPole[0] + onPole[1];
+    std::array<vector3, 3> ofGroup{vector3::Zero(), vector3::Zero(),
+        vector3::Zero()};
+    for (int r = 0; r < nRanges; ++r)
+    {
+        ofGroup[groupOf(r % nKinds)] += forces.ofRange[r];
+    }
+    action.force += forces.onPole[0] + forces.onPole[1];
     action.torque +=
-        (poles[0].position - f.centre).cross(onPole[0])
-      + (poles[1].position - f.centre).cross(onPole[1]);
+        (poles[0].position - f.centre).cross(forces.onPole[0])
+      + (poles[1].position - f.centre).cross(forces.onPole[1]);
+    addStress(f, 0.5*(f.centre - c), ofGroup, action);
+    action.stiffness = std::max(action.stiffness, forces.stiffness);
+    action.evaluations += forces.evaluations;
+}
+
+
+void fiberCore::periodicPoleSum::addReaction
+(
+    const std::size_t j,
+    const rangeForces& forces,
+    const vector3& d,
+    poleAction& action
+) const
+{
+    // The charges of f and their images act on fiber j's poles as j's on
+    // f's, reversed: a translated image's force reversed (from the
+    // opposite wall's side), a mirrored image's reversed and reflected
+    // in z (from the same side)
+    const magneticFiber& g = fibers_[j];
+    std::array<vector3, 3> ofGroup{vector3::Zero(), vector3::Zero(),
+        vector3::Zero()};
+    for (int r = 0; r < nRanges; ++r)
+    {
+        const int kind = r % nKinds;
+        vector3 F(-forces.ofRange[r]);
+        if (mirrored(kind))
+        {
+            F(2) = -F(2);
+        }
+        ofGroup[reactionGroupOf(kind)] += F;
+        action.force += F;
+        // Pole r/nKinds of g, relative to its centre
+        const vector3& lever =
+            sources_[first_[nRanges*j + nKinds*(r/nKinds) + real_]].position;
+        action.torque += lever.cross(F);
+    }
+    addStress(g, 0.5*d, ofGroup, action);
+    action.stiffness = std::max(action.stiffness, forces.stiffness);
+}
+
+
+void fiberCore::periodicPoleSum::addStress
+(
+    const magneticFiber& f,
+    const vector3& lever,
+    const std::array<vector3, 3>& ofGroup,
+    poleAction& action
+) const
+{
     action.stress +=
-        pairVirial(0.5*(f.centre - c), ofGroup[0])
+        pairVirial(lever, ofGroup[0])
       + pairVirial(vector3(0, 0, f.centre(2) - zMin()), ofGroup[1])
       + pairVirial(vector3(0, 0, f.centre(2) - zMax()), ofGroup[2]);
     action.wallForces[0] += ofGroup[1];
     action.wallForces[1] += ofGroup[2];
-    action.stiffness = stiffness;
-    action.evaluations += 2*(first[nGroups] - first[0]);
 }
 
 
@@ -139,7 +212,8 @@ void fiberCore::periodicPoleSum::addPartner
     const std::size_t j,
     const vector3& d,
     const pairRange& range,
-    poleAction& action
+    poleAction& action,
+    poleAction* reaction
 ) const
 {
     const double distance2 = d.squaredNorm();
@@ -149,11 +223,17 @@ void fiberCore::periodicPoleSum::addPartner
      && (range.outer == 0 || distance2 < range.outer*range.outer)
     )
     {
-        addSources
+        rangeForces forces;
+        forcesOf
         (
-            f, poles, sources_.data(), first_.data() + nGroups*j,
-            f.centre + d, action
+            poles, 0.5*f.diameter, sources_.data(),
+            first_.data() + nRanges*j, f.centre + d, forces
         );
+        addTo(f, poles, forces, f.centre + d, action);
+        if (reaction)
+        {
+            addReaction(j, forces, d, *reaction);
+        }
     }
 }
 
@@ -255,11 +335,39 @@ void fiberCore::periodicPoleSum::setFibers
 
     sources_.clear();
     first_.clear();
-    for (const magneticFiber& f : fibers_)
+    indexOf_.clear();
+    for (std::size_t j = 0; j < fibers_.size(); ++j)
     {
-        addSourcesOf(f, true, sources_, first_);
+        addSourcesOf(fibers_[j], true, sources_, first_);
+        indexOf_[fibers_[j].id] = j;
     }
     first_.push_back(sources_.size());
+}
+
+
+void fiberCore::periodicPoleSum::addOwnImages
+(
+    const magneticFiber& f,
+    const std::array<magneticPole, 2>& poles,
+    const pairRange& range,
+    poleAction& action
+) const
+{
+    // Its real poles excluded
+    if (settings_.wallImages && range.inner == 0)
+    {
+        std::vector<magneticPole> images;
+        std::vector<std::size_t> first;
+        addSourcesOf(f, false, images, first);
+        first.push_back(images.size());
+        rangeForces forces;
+        forcesOf
+        (
+            poles, 0.5*f.diameter, images.data(), first.data(), f.centre,
+            forces
+        );
+        addTo(f, poles, forces, f.centre, action);
+    }
 }
 
 
@@ -291,7 +399,7 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
                         addPartner
                         (
                             f, poles, j, fibers_[j].centre + offset, range,
-                            action
+                            action, nullptr
                         );
                     }
                 }
@@ -314,7 +422,7 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
                         addPartner
                         (
                             f, poles, j, d + vector3(nx*L_(0), ny*L_(1), 0),
-                            range, action
+                            range, action, nullptr
                         );
                     }
                 }
@@ -323,17 +431,90 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
     }
 
     // The fiber's own wall images (its real poles excluded)
-    if (settings_.wallImages && range.inner == 0)
-    {
-        std::vector<magneticPole> images;
-        std::vector<std::size_t> first;
-        addSourcesOf(f, false, images, first);
-        first.push_back(images.size());
-        addSources(f, poles, images.data(), first.data(), f.centre, action);
-    }
-
+    addOwnImages(f, poles, range, action);
     action.stress += coupleStress(action.torque);
     return action;
+}
+
+
+std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
+(
+    const std::vector<int>& ids,
+    const pairRange& range
+) const
+{
+    std::vector<poleAction> actions;
+    const bool binned =
+        bins_ && range.outer > 0 && range.outer <= settings_.cutoff;
+    if (!binned || 2*ids.size() < fibers_.size())
+    {
+        for (const int id : ids)
+        {
+            actions.push_back(actionOn(fibers_[indexOf_.at(id)], range));
+        }
+        return actions;
+    }
+
+    // Each pair once, from its fiber first in the order of the bins, where
+    // either is wanted
+    const std::size_t N = fibers_.size();
+    std::vector<char> wanted(N, 0);
+    for (const int id : ids)
+    {
+        wanted[indexOf_.at(id)] = 1;
+    }
+    std::vector<poleAction> all(N, poleAction::zero());
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        const magneticFiber& f = fibers_[i];
+        const auto poles = magneticCharges::poles
+        (
+            f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
+        );
+        bins_->forBinsAround
+        (
+            f.centre, binReach,
+            [&](const std::size_t bin, const vector3& shift)
+            {
+                const vector3 offset(shift - f.centre);
+                const std::size_t end = binStart_[bin + 1];
+                for
+                (
+                    std::size_t j = std::max(binStart_[bin], i + 1);
+                    j < end;
+                    ++j
+                )
+                {
+                    if (wanted[i] || wanted[j])
+                    {
+                        addPartner
+                        (
+                            f, poles, j, fibers_[j].centre + offset, range,
+                            all[i], &all[j]
+                        );
+                    }
+                }
+            }
+        );
+    }
+    for (const int id : ids)
+    {
+        const std::size_t i = indexOf_.at(id);
+        const magneticFiber& f = fibers_[i];
+        addOwnImages
+        (
+            f,
+            magneticCharges::poles
+            (
+                f.centre, f.axis, f.length, f.diameter, settings_.M,
+                settings_.eH
+            ),
+            range, all[i]
+        );
+        all[i].stress += coupleStress(all[i].torque);
+        actions.push_back(all[i]);
+    }
+    return actions;
 }
 
 

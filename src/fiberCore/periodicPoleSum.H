@@ -43,6 +43,7 @@ SourceFiles
 
 #include <array>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 namespace fiberCore
@@ -109,10 +110,46 @@ struct poleAction
 
 class periodicPoleSum
 {
-    //- A fiber's charges, relative to its centre, fall into three groups
-    //  whose stress differs: its own poles, and its wall images below the
-    //  bottom wall and above the top wall
-    static constexpr int nGroups = 3;
+    //- A fiber's charges, relative to its centre, by pole and kind: the
+    //  pole itself, and its wall images below and above the box, mirrored
+    //  (the charge reversed) or translated (reached by two reflections)
+    static constexpr int real_ = 0;
+    static constexpr int nKinds = 5;
+    static constexpr int nRanges = 2*nKinds;
+
+    static constexpr int kindOf(bool above, bool mirrored)
+    {
+        return 1 + 2*above + !mirrored;
+    }
+
+    static constexpr bool mirrored(int kind)
+    {
+        return kind == 1 || kind == 3;
+    }
+
+    //- The stress group (0: pair, 1: bottom wall, 2: top wall) of a kind
+    //  for the fiber it acts on, and for its partner's reaction (a
+    //  translated image's reaction comes from the other side)
+    static constexpr int groupOf(int kind)
+    {
+        return kind == real_ ? 0 : kind < 3 ? 1 : 2;
+    }
+
+    static constexpr int reactionGroupOf(int kind)
+    {
+        return kind == real_ || mirrored(kind) ? groupOf(kind)
+          : 3 - groupOf(kind);
+    }
+
+    //- The forces of a body's charges on a fiber's two poles: on each
+    //  pole, each range's total, the stiffest pair, the evaluations
+    struct rangeForces
+    {
+        std::array<vector3, 2> onPole;
+        std::array<vector3, nRanges> ofRange;
+        double stiffness;
+        long evaluations;
+    };
 
     //- The cell list's bins are a cut-off over binReach wide (or a
     //  fiber's share of the box, where that is wider), and a fiber's
@@ -134,9 +171,13 @@ class periodicPoleSum
         std::vector<magneticFiber> fibers_;
 
         //- Every fiber's charges relative to its centre, in one array:
-        //  group g of fiber j from first_[nGroups j + g] to the next
+        //  range r (pole r/nKinds, kind r%nKinds) of fiber j from
+        //  first_[nRanges j + r] to the next
         std::vector<magneticPole> sources_;
         std::vector<std::size_t> first_;
+
+        //- A fiber's place in fibers_, by id
+        std::unordered_map<int, std::size_t> indexOf_;
 
         //- Cell list over the fibers, for a cut-off below half the box:
         //  the fibers of bin b from binStart_[b] to binStart_[b + 1]
@@ -155,8 +196,8 @@ class periodicPoleSum
         double zMin() const { return origin_(2); }
         double zMax() const { return origin_(2) + L_(2); }
 
-        //- Append the charges of a fiber relative to its centre by group:
-        //  its poles if real, and with wall images their images
+        //- Append the charges of a fiber relative to its centre by pole
+        //  and kind: its poles if real, and with wall images their images
         void addSourcesOf
         (
             const magneticFiber& f,
@@ -168,26 +209,68 @@ class periodicPoleSum
         //- Separation d shifted along x and y to the nearest image
         vector3 minimumImage(const vector3& d) const;
 
-        //- Add the action on the poles of f of the charge groups that
-        //  begin at first (first[0] to first[nGroups]) in sources, carried
-        //  by a body centred at c
-        void addSources
+        //- The forces on poles (balls of the radius) of the charge ranges
+        //  that begin at first (first[0] to first[nRanges]) in sources,
+        //  carried by a body centred at c
+        void forcesOf
+        (
+            const std::array<magneticPole, 2>& poles,
+            double radius,
+            const magneticPole* sources,
+            const std::size_t* first,
+            const vector3& c,
+            rangeForces& forces
+        ) const;
+
+        //- Add the forces of a body centred at c to the action on f
+        void addTo
         (
             const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
-            const magneticPole* sources,
-            const std::size_t* first,
+            const rangeForces& forces,
             const vector3& c,
             poleAction& action
         ) const;
 
-        //- Add fiber j's sources at separation d from f, if d is in range
+        //- Add to the action on fiber j, at separation d from the fiber
+        //  the forces act on, the reaction: the forces of that fiber's
+        //  charges and images on j's poles
+        void addReaction
+        (
+            std::size_t j,
+            const rangeForces& forces,
+            const vector3& d,
+            poleAction& action
+        ) const;
+
+        //- Add a pair's stress (over the lever) and its images' (over the
+        //  fiber's distances from the walls), and the wall forces
+        void addStress
+        (
+            const magneticFiber& f,
+            const vector3& lever,
+            const std::array<vector3, 3>& ofGroup,
+            poleAction& action
+        ) const;
+
+        //- Add fiber j's sources at separation d from f, if d is in range,
+        //  and to reaction (if given) the reaction on j
         void addPartner
         (
             const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
             std::size_t j,
             const vector3& d,
+            const pairRange& range,
+            poleAction& action,
+            poleAction* reaction
+        ) const;
+
+        //- Add the action of f's own wall images, if range starts at 0
+        void addOwnImages
+        (
+            const magneticFiber& f,
+            const std::array<magneticPole, 2>& poles,
             const pairRange& range,
             poleAction& action
         ) const;
@@ -217,6 +300,16 @@ public:
         poleAction actionOn
         (
             const magneticFiber& f,
+            const pairRange& range
+        ) const;
+
+        //- The same for the fibers of the given ids, in their order: each
+        //  pair summed once (both actions from one evaluation) where the
+        //  cell list serves the range and at least half the fibers are
+        //  asked for, else fiber by fiber
+        std::vector<poleAction> actionsOn
+        (
+            const std::vector<int>& ids,
             const pairRange& range
         ) const;
 };

@@ -334,6 +334,63 @@ TEST(periodicPoleSum, nearAndHeldPairsAddUpToTheWholeSum)
     }
 }
 
+TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
+{
+    // One evaluation per pair gives both fibers' actions: the reaction of
+    // a partner's translated images from the other wall, of its mirrored
+    // images reflected; with and without a range's inner bound, for all
+    // fibers and for two thirds of them, at 1 and 2 reflections
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(60, L, 7, false);
+    for (const int reflections : {1, 2})
+    {
+        const poleSumSettings s(settings(0, true, reflections, 3e-4));
+        periodicPoleSum sum(s, Vector3d::Zero(), L);
+        sum.setFibers(fibers);
+        for (const pairRange range : {pairRange{0, 3e-4}, {1.5e-4, 3e-4}})
+        {
+            for (const int every : {1, 3})
+            {
+                std::vector<int> ids;
+                for (const magneticFiber& f : fibers)
+                {
+                    if (f.id % 3 != 0 || every == 1)
+                    {
+                        ids.push_back(f.id);
+                    }
+                }
+                const std::vector<poleAction> once(sum.actionsOn(ids, range));
+                long evaluations = 0, fiberByFiber = 0;
+                for (std::size_t k = 0; k < ids.size(); ++k)
+                {
+                    const poleAction a(sum.actionOn(fibers[ids[k]], range));
+                    const poleAction& b = once[k];
+                    const double F = a.force.norm(), T = a.torque.norm();
+                    EXPECT_LE((a.force - b.force).norm(), 1e-12*F);
+                    EXPECT_LE((a.torque - b.torque).norm(), 1e-12*T);
+                    EXPECT_LE((a.stress - b.stress).norm(), 1e-12*F*l);
+                    for (int w = 0; w < 2; ++w)
+                    {
+                        EXPECT_LE
+                        (
+                            (a.wallForces[w] - b.wallForces[w]).norm(),
+                            1e-12*F
+                        );
+                    }
+                    EXPECT_NEAR(a.stiffness, b.stiffness, 1e-12*a.stiffness);
+                    evaluations += b.evaluations;
+                    fiberByFiber += a.evaluations;
+                }
+                // Half the pair evaluations, where every fiber is asked for
+                if (every == 1)
+                {
+                    EXPECT_LT(evaluations, 0.6*fiberByFiber);
+                }
+            }
+        }
+    }
+}
+
 TEST(periodicPoleSum, shiftedFibersFeelTheSameForces)
 {
     // Images chosen relative to each fiber: a common shift, wrapped across

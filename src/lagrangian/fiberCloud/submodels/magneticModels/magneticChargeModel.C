@@ -209,6 +209,21 @@ Foam::magneticModels::magneticChargeModel::sumOf
 }
 
 
+std::vector<int> Foam::magneticModels::magneticChargeModel::idsOf
+(
+    const List<fiberCore::magneticFiber>& fibers
+)
+{
+    std::vector<int> ids;
+    ids.reserve(fibers.size());
+    for (const fiberCore::magneticFiber& f : fibers)
+    {
+        ids.push_back(f.id);
+    }
+    return ids;
+}
+
+
 void Foam::magneticModels::magneticChargeModel::holdFarPairs
 (
     const fiberCore::periodicPoleSum& whole,
@@ -217,15 +232,15 @@ void Foam::magneticModels::magneticChargeModel::holdFarPairs
 {
     held_.clear();
     scalar stiffest = 0;
-    for (const fiberCore::magneticFiber& f : mine)
+    const std::vector<fiberCore::poleAction> actions
+    (
+        whole.actionsOn(idsOf(mine), {nearRadius_, settings_.cutoff})
+    );
+    forAll(mine, k)
     {
-        const fiberCore::poleAction action
-        (
-            whole.actionOn(f, {nearRadius_, settings_.cutoff})
-        );
-        heldEvaluations_ += action.evaluations;
-        stiffest = max(stiffest, action.stiffness);
-        held_.insert(f.id, action);
+        heldEvaluations_ += actions[k].evaluations;
+        stiffest = max(stiffest, actions[k].stiffness);
+        held_.insert(mine[k].id, actions[k]);
     }
     reduce(stiffest, maxOp<scalar>());
     const scalar dt = cloud_.mesh().time().deltaTValue();
@@ -364,9 +379,14 @@ void Foam::magneticModels::magneticChargeModel::update
     stiffestPair_ = 0;
     const bool check = checkCutoff_ && settings_.cutoff > 0;
     scalar error = 0, scale = 0;
-    for (const fiberCore::magneticFiber& f : mine)
+    const std::vector<fiberCore::poleAction> actions
+    (
+        sum.actionsOn(idsOf(mine), {0, reach})
+    );
+    forAll(mine, k)
     {
-        fiberCore::poleAction action(sum.actionOn(f, {0, reach}));
+        const fiberCore::magneticFiber& f = mine[k];
+        fiberCore::poleAction action(actions[k]);
         stiffestPair_ = max(stiffestPair_, action.stiffness);
         evaluations_ += action.evaluations;
         if (holding)

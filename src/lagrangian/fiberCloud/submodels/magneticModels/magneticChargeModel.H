@@ -154,6 +154,12 @@ class magneticChargeModel
             const scalar cutoff
         ) const;
 
+        //- The fibers' ids
+        static std::vector<int> idsOf
+        (
+            const List<fiberCore::magneticFiber>& fibers
+        );
+
         //- Fetch the held pairs of the fibers that came from another
         //  processor during the step from the one that summed them
         void fetchArrivedHeld(const List<fiberCore::magneticFiber>& mine);
