@@ -223,7 +223,7 @@ def main():
             fibers[scene].append(fiber_run(names[scene], scene, args.steps,
                                            args.fibers))
         print(f"round {r + 1} of {args.rounds} done", flush=True)
-    held = fiber_run("dpmHeldCheck", "+ magnetic 0.1 mm, held", 2,
+    held = fiber_run("dpmHeldCheck", "+ magnetic 0.1 mm, held", 3,
                      args.fibers, check=True)[4]
 
     us = 1e6

@@ -20,7 +20,11 @@ Description
     and the fibers are stored in the order of its bins.
     A sum may take only the pairs whose centres lie in a range of
     distances (pairRange): near pairs at every sub-step and far pairs
-    held over the fluid step add up to the whole sum.
+    held over the fluid step add up to the whole sum. With the cell list,
+    the actions on many fibers (actionsOn) take each pair once: the
+    reaction of one fiber's charges and images on the other's poles
+    follows from the same evaluations (a translated image's force
+    reversed, a mirrored image's reversed and reflected in z).
 
     The action on a fiber: force, torque about its centre, its share of
     the particle stress (a pair's virial over half the centres'
