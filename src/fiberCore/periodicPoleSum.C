@@ -59,9 +59,9 @@ void fiberCore::periodicPoleSum::addSourcesOf
             {
                 const magneticPole& image = images[m];
                 const bool above = image.position(2) > middle;
-                const bool mirrored =
-                    image.charge*poles[b].charge < 0
-                 || (image.charge == 0 && (m - b*perPole) % 2 == 0);
+                // (A pole without charge has images without force, of
+                // either kind)
+                const bool mirrored = image.charge*poles[b].charge <= 0;
                 if (k == kindOf(above, mirrored))
                 {
                     sources.push_back
@@ -487,11 +487,18 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
                 {
                     if (wanted[i] || wanted[j])
                     {
+                        // The evaluations go to the fiber asked for
+                        const long before = all[i].evaluations;
                         addPartner
                         (
                             f, poles, j, fibers_[j].centre + offset, range,
                             all[i], &all[j]
                         );
+                        if (!wanted[i])
+                        {
+                            all[j].evaluations += all[i].evaluations - before;
+                            all[i].evaluations = before;
+                        }
                     }
                 }
             }

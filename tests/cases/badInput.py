@@ -79,17 +79,22 @@ def changes(*steps):
     return lambda case: [step(case) for step in steps]
 
 
-def given_with_diameter(value, index=3):
+def given_with_diameter(value, fiber=3):
     """Run to 0.1 s, give its cloud to the case's start (0/lagrangian) with
-    fiber index's diameter set to value, and run again from the start (a
-    restart from a written time refuses fibers of another size)."""
+    the diameter of the fiber of that id set to value, and run again from
+    the start (a restart from a written time refuses fibers of another
+    size). The cloud writes its fibers in the order of their cells."""
     def change(case):
         set_entry(case, "controlDict", "endTime", 0.1)
         run(case, "fiberFoam")
         shutil.move(os.path.join(case, "0.1", "lagrangian"),
                     os.path.join(case, "0", "lagrangian"))
         shutil.rmtree(os.path.join(case, "0.1"))
-        path = os.path.join(case, "0/lagrangian/fiberCloud/diameter")
+        cloud = os.path.join(case, "0/lagrangian/fiberCloud")
+        with open(os.path.join(cloud, "fiberId")) as f:
+            ids = re.search(r"^\d+\(([\d\s]*)\)", f.read(), re.M).group(1)
+        index = [int(i) for i in ids.split()].index(fiber)
+        path = os.path.join(cloud, "diameter")
         with open(path) as f:
             text = f.read()
         n, D = re.search(r"^(\d+)\{(.*)\}$", text, re.M).groups()
