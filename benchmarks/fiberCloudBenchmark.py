@@ -160,8 +160,9 @@ def full_scaling(args):
     print(f"full physics, one-way, volume fraction 1%, {args.cells}^3 "
           f"cells, {args.steps} steps")
     print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} "
-          f"{'cloud us/fiber-step':>20} {'memory/fiber [B]':>17}")
-    costs = []
+          f"{'cloud us/fiber-step':>20} {'us/fiber-sub-step':>18} "
+          f"{'memory/fiber [B]':>17}")
+    costs, per_sub_step = [], []
     for number in args.numbers:
         side = (number * np.pi * 2e-6**2 * 2e-5 / 4 / 0.01) ** (1 / 3)
         memory = []
@@ -174,12 +175,15 @@ def full_scaling(args):
                                                    f"S{number}_{n}")))
         cost = cloud / (args.steps - 1) / number
         costs.append(cost)
+        per_sub_step.append(cost / sub)
         print(f"{number:8d} {1e6 * side:9.0f} {sub:9d} {1e6 * cost:20.2f} "
+              f"{1e6 * cost / sub:18.2f} "
               f"{(memory[1] - memory[0]) / number:17.0f}", flush=True)
-    slope = np.polyfit(np.log(args.numbers),
-                       np.log(np.array(costs) * args.numbers), 1)[0]
-    print(f"fitted exponent of the cloud's cost per step against N: "
-          f"{slope:.3f}")
+    for name, values in (("step", costs), ("sub-step", per_sub_step)):
+        slope = np.polyfit(np.log(args.numbers),
+                           np.log(np.array(values) * args.numbers), 1)[0]
+        print(f"fitted exponent of the cloud's cost per {name} against N: "
+              f"{slope:.3f}")
     return 0
 
 

@@ -27,6 +27,7 @@ SourceFiles
 #include <Eigen/Dense>
 
 #include <array>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -57,6 +58,9 @@ public:
 
     //- Most bins made; larger bins keep the memory bounded for sparse sets
     static constexpr double maxBins = 1 << 22;
+
+    //- Largest reach of forBinsAround
+    static constexpr int maxReach = 4;
 
 
     // Constructors
@@ -116,7 +120,12 @@ void fiberCore::periodicBins::forBinsAround
 ) const
 {
     // In each direction the bins within reach, and their shifts
-    std::array<std::vector<std::pair<int, double>>, 3> around;
+    if (reach > maxReach)
+    {
+        throw std::invalid_argument("periodicBins: reach beyond maxReach");
+    }
+    std::array<std::array<std::pair<int, double>, 2*maxReach + 1>, 3> around;
+    std::array<int, 3> count{0, 0, 0};
     for (int d = 0; d < 3; ++d)
     {
         const int c = coordinate(p, d);
@@ -125,24 +134,32 @@ void fiberCore::periodicBins::forBinsAround
             const int wrapped = ((i % n_[d]) + n_[d]) % n_[d];
             if (periodic_[d])
             {
-                around[d].push_back({wrapped, L_(d)*((i - wrapped)/n_[d])});
+                around[d][count[d]++] =
+                    {wrapped, L_(d)*((i - wrapped)/n_[d])};
             }
             else if (i == wrapped)
             {
-                around[d].push_back({i, 0});
+                around[d][count[d]++] = {i, 0};
             }
         }
     }
-    for (const auto& k : around[2])
+    for (int k = 0; k < count[2]; ++k)
     {
-        for (const auto& j : around[1])
+        for (int j = 0; j < count[1]; ++j)
         {
-            for (const auto& i : around[0])
+            const std::size_t row =
+                std::size_t(n_[0])*(around[1][j].first
+              + std::size_t(n_[1])*around[2][k].first);
+            for (int i = 0; i < count[0]; ++i)
             {
                 visit
                 (
-                    i.first + std::size_t(n_[0])*(j.first + n_[1]*k.first),
-                    Eigen::Vector3d(i.second, j.second, k.second)
+                    around[0][i].first + row,
+                    Eigen::Vector3d
+                    (
+                        around[0][i].second, around[1][j].second,
+                        around[2][k].second
+                    )
                 );
             }
         }
