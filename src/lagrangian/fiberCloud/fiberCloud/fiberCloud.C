@@ -19,6 +19,7 @@ License
 #include "dictionaryKeys.H"
 #include "submodelLaws.H"
 #include "logPrecision.H"
+#include "allProcessors.H"
 
 #include <algorithm>
 #include <array>
@@ -656,15 +657,8 @@ void Foam::fiberCloud::selectSubStepping(const scalar dt)
             mine.append(p.id());
         }
     }
-    List<labelList> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = mine;
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
     subStepping_.clear();
-    for (const labelList& ids : all)
-    {
-        subStepping_.insert(ids);
-    }
+    subStepping_.insert(allProcessors(labelList(mine)));
 }
 
 

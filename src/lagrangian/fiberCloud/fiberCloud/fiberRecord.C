@@ -10,8 +10,6 @@ License
 #include "fiberRecord.H"
 #include "fiberParticle.H"
 #include "eigenConversion.H"
-#include "Pstream.H"
-#include "ListListOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -107,24 +105,6 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const fiberRecord& r)
         << r.length << token::SPACE << r.diameter;
     os.check(FUNCTION_NAME);
     return os;
-}
-
-
-// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
-
-Foam::List<Foam::fiberRecord> Foam::allProcessors
-(
-    const List<fiberRecord>& mine
-)
-{
-    List<List<fiberRecord>> procRecords(Pstream::nProcs());
-    procRecords[Pstream::myProcNo()] = mine;
-    Pstream::gatherList(procRecords);
-    Pstream::scatterList(procRecords);
-    return ListListOps::combine<List<fiberRecord>>
-    (
-        procRecords, accessOp<List<fiberRecord>>()
-    );
 }
 
 

@@ -12,8 +12,7 @@ Description
     A fiber's state as processors exchange it (contact halos, the magnetic
     sum over all fibers, the history): id, centre, axis, velocity, angular
     velocity, length and diameter, streamed in that order, with its views
-    as fiberCore's bodies. allProcessors() gathers every processor's
-    records onto every processor.
+    as fiberCore's bodies (allProcessors() gathers them).
 
 SourceFiles
     fiberRecord.C
@@ -69,9 +68,6 @@ struct fiberRecord
 Istream& operator>>(Istream& is, fiberRecord& r);
 Ostream& operator<<(Ostream& os, const fiberRecord& r);
 
-
-//- Every processor's records, on every processor, in processor order
-List<fiberRecord> allProcessors(const List<fiberRecord>& mine);
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

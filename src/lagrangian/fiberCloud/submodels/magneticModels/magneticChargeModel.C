@@ -15,6 +15,7 @@ License
 #include "spheroidStresslet.H"
 #include "dictionaryKeys.H"
 #include "fiberRecord.H"
+#include "allProcessors.H"
 #include "DynamicList.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -274,36 +275,21 @@ void Foam::magneticModels::magneticChargeModel::fetchArrivedHeld
     {
         return;
     }
-    List<labelList> allWanted(Pstream::nProcs());
-    allWanted[Pstream::myProcNo()] = wanted;
-    Pstream::gatherList(allWanted);
-    Pstream::scatterList(allWanted);
-
     // Each processor offers the held actions it summed for the fibers
-    // that have left it
-    List<List<heldRecord>> offers(Pstream::nProcs());
-    DynamicList<heldRecord> mineOffered;
-    forAll(allWanted, proc)
+    // that have left it (a fiber it wants is not among its held)
+    DynamicList<heldRecord> offered;
+    for (const label id : allProcessors(labelList(wanted)))
     {
-        for (const label id : allWanted[proc])
+        if (held_.found(id))
         {
-            if (proc != Pstream::myProcNo() && held_.found(id))
-            {
-                mineOffered.append(heldRecord(id, held_[id]));
-            }
+            offered.append(heldRecord(id, held_[id]));
         }
     }
-    offers[Pstream::myProcNo()] = mineOffered;
-    Pstream::gatherList(offers);
-    Pstream::scatterList(offers);
-    for (const List<heldRecord>& fromProc : offers)
+    for (const heldRecord& r : allProcessors(List<heldRecord>(offered)))
     {
-        for (const heldRecord& r : fromProc)
+        if (!held_.found(r.id))
         {
-            if (!held_.found(r.id))
-            {
-                held_.insert(r.id, r.action());
-            }
+            held_.insert(r.id, r.action());
         }
     }
     for (const label id : wanted)
