@@ -100,7 +100,7 @@ set_tests_properties(tutorial.magnetorheology PROPERTIES LABELS tutorial
 # agreement or a refusal with its reason
 foreach(test parallel restart continuation couplingBalance heldFibers orbitDrift
         badInput randomPlacement contacts magneticChains vorticityPotential
-        plainFluid stressletCoupling wallConstraint boxFlowMap sampling)
+        plainFluid stressletCoupling wallConstraint boxFlowMap sampling halo)
     add_test(NAME case.${test}
              COMMAND ${FIBERFOAM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cases/${test}.py)
     set_tests_properties(case.${test} PROPERTIES LABELS case TIMEOUT 900)

@@ -37,9 +37,11 @@ def run_solver(case, solver="fiberFoam"):
 
 
 def run_parallel(case, n_procs, solver="fiberFoam"):
-    """decomposePar, then the solver on n_procs processes."""
+    """decomposePar, then the solver on n_procs processes (more than the
+    machine's cores oversubscribe them)."""
     run(case, "decomposePar", "-force")
-    run(case, "mpirun", "-np", str(n_procs), solver, "-parallel",
+    over = ["--oversubscribe"] if n_procs > (os.cpu_count() or 1) else []
+    run(case, "mpirun", *over, "-np", str(n_procs), solver, "-parallel",
         log="log." + solver)
     return case
 

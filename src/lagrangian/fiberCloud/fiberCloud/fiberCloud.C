@@ -19,7 +19,6 @@ License
 #include "dictionaryKeys.H"
 #include "submodelLaws.H"
 #include "logPrecision.H"
-#include "allProcessors.H"
 
 #include <algorithm>
 #include <array>
@@ -658,7 +657,50 @@ void Foam::fiberCloud::selectSubStepping(const scalar dt)
         }
     }
     subStepping_.clear();
-    subStepping_.insert(allProcessors(labelList(mine)));
+    subStepping_.insert(mine);
+}
+
+
+Foam::labelHashSet Foam::fiberCloud::fiberIds() const
+{
+    labelHashSet ids(2*size());
+    for (const fiberParticle& p : *this)
+    {
+        ids.insert(p.id());
+    }
+    return ids;
+}
+
+
+void Foam::fiberCloud::handOverSubStepping(const labelHashSet& before)
+{
+    // Each fiber that left says whether it sub-steps (1) or not (0)
+    const labelHashSet here(fiberIds());
+    DynamicList<labelPair> departed;
+    for (const label id : before)
+    {
+        if (!here.found(id))
+        {
+            departed.append(labelPair(id, subStepping_.found(id)));
+            subStepping_.erase(id);
+        }
+    }
+    labelHashSet arrived(here);
+    arrived.erase(before);
+    for (const labelPair& fiber : halo_.handOver(List<labelPair>(departed)))
+    {
+        if (arrived.erase(fiber.first()) && fiber.second())
+        {
+            subStepping_.insert(fiber.first());
+        }
+    }
+    if (arrived.size())
+    {
+        FatalErrorInFunction
+            << "fibers " << arrived.sortedToc() << " crossed from a processor"
+            << " more than a cell away within a sub-step: lower deltaT"
+            << exit(FatalError);
+    }
 }
 
 
@@ -768,6 +810,7 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         particleInertia_
     ),
     box_(mesh_),
+    halo_(mesh_, box_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
     subStepFraction_(dict_.getOrDefault<scalar>("subStepFraction", 1)),
     subStepFibers_
@@ -965,6 +1008,7 @@ void Foam::fiberCloud::evolve()
     // shorter step; the limit is read again at each sub-step, and the rest
     // of the step is split again where it has fallen below the sub-step
     times_.newStep();
+    halo_.newStep();
     label subSteps = 0, left = 1;
     scalar dtSub = dt, smallest = dt, done = 0;
     const char* limitedBy = "";
@@ -1098,8 +1142,14 @@ void Foam::fiberCloud::evolve()
         });
         times_.time(cloudTimes::tracking, [&]
         {
+            const bool handOver = only && Pstream::parRun();
+            const labelHashSet before(handOver ? fiberIds() : labelHashSet());
             fiberParticle::trackingData td(*this);
             Cloud<fiberParticle>::move(*this, td, dtSub);
+            if (handOver)
+            {
+                handOverSubStepping(before);
+            }
         });
         done += dtSub;
         ++subSteps;
@@ -1128,13 +1178,15 @@ void Foam::fiberCloud::evolve()
             << " s, for the " << limitedBy;
         if (only)
         {
-            Info<< ", taken by " << only->size() << " of " << nFibers()
+            Info<< ", taken by " << returnReduce(only->size(), sumOp<label>())
+                << " of " << nFibers()
                 << " fibers";
         }
         Info<< endl;
     }
     contact_->report();
     magnetic_->report();
+    halo_.report(size());
     if (contact_->walls())
     {
         Info<< "contact: largest friction/(mu |F_n|) "

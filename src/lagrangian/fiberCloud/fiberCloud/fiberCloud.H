@@ -52,6 +52,7 @@ SourceFiles
 #include "fvMatrices.H"
 #include "Enum.H"
 #include "shearBox.H"
+#include "processorHalo.H"
 #include "hydrodynamicModel.H"
 #include "bodyForceModel.H"
 #include "couplingModel.H"
@@ -117,6 +118,9 @@ private:
 
         shearBox box_;
 
+        //- The other processors' fibers near this one's, and hand-overs
+        processorHalo halo_;
+
         autoPtr<samplingModel> sampling_;
         autoPtr<hydrodynamicModel> hydrodynamics_;
         autoPtr<bodyForceModel> bodyForce_;
@@ -134,7 +138,7 @@ private:
         scalar subStepFraction_;
 
         //- Which fibers take the sub-steps, and this step's (by id, of
-        //  every processor) where not all
+        //  this processor) where not all
         subStepSelection subStepFibers_;
         labelHashSet subStepping_;
 
@@ -236,6 +240,13 @@ private:
         //  the sub-step fraction, are below the fluid step dt
         void selectSubStepping(const scalar dt);
 
+        //- The ids of this processor's fibers
+        labelHashSet fiberIds() const;
+
+        //- Keep subStepping_ with the fibers that crossed processors in a
+        //  sub-step's tracking, from the ids here before it
+        void handOverSubStepping(const labelHashSet& before);
+
 
 public:
 
@@ -266,6 +277,9 @@ public:
 
             const fvMesh& mesh() const { return mesh_; }
             const shearBox& box() const { return box_; }
+
+            //- The halo exchanges with the other processors
+            const processorHalo& halo() const { return halo_; }
             const dictionary& dict() const { return dict_; }
 
             scalar fluidDensity() const { return rho_; }

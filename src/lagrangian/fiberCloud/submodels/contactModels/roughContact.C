@@ -12,7 +12,6 @@ License
 #include "eigenConversion.H"
 #include "segmentDistance.H"
 #include "spheroidDrag.H"
-#include "PstreamBuffers.H"
 #include "dictionaryKeys.H"
 #include "fiberRecord.H"
 #include "addToRunTimeSelectionTable.H"
@@ -44,84 +43,6 @@ Foam::contactModels::roughContact::lubricationNames
 });
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-// Distance from a point to a box (zero inside)
-Foam::scalar distance(const Foam::boundBox& bb, const Foam::point& p)
-{
-    Foam::scalar d2 = 0;
-    for (Foam::direction c = 0; c < 3; ++c)
-    {
-        const Foam::scalar out = Foam::max
-        (
-            Foam::max(bb.min()[c] - p[c], p[c] - bb.max()[c]),
-            0
-        );
-        d2 += out*out;
-    }
-    return Foam::sqrt(d2);
-}
-
-} // End anonymous namespace
-
-
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-void Foam::contactModels::roughContact::exchangeHalo(const scalar reach)
-{
-    const vector& L = cloud_.box().L();
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    const label nLocal = states_.size();
-
-    forAll(procBoxes_, proci)
-    {
-        if (proci == Pstream::myProcNo())
-        {
-            continue;
-        }
-        List<fiberRecord> send;
-        for (label k = 0; k < nLocal; ++k)
-        {
-            const fiberCore::bodyState& s = states_[k];
-            bool nearBy = false;
-            for (const scalar sx : {-L.x(), 0.0, L.x()})
-            {
-                for (const scalar sy : {-L.y(), 0.0, L.y()})
-                {
-                    const point c(s.centre(0) + sx, s.centre(1) + sy,
-                        s.centre(2));
-                    nearBy = nearBy || distance(procBoxes_[proci], c) < reach;
-                }
-            }
-            if (nearBy)
-            {
-                send.append(fiberRecord(ids_[k], s));
-            }
-        }
-        UOPstream toProc(proci, buffers);
-        toProc << send;
-    }
-    buffers.finishedSends();
-
-    forAll(procBoxes_, proci)
-    {
-        if (proci == Pstream::myProcNo())
-        {
-            continue;
-        }
-        UIPstream fromProc(proci, buffers);
-        for (const fiberRecord& r : List<fiberRecord>(fromProc))
-        {
-            ids_.push_back(r.id);
-            states_.push_back(r.body());
-        }
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::contactModels::roughContact::roughContact
@@ -138,7 +59,6 @@ Foam::contactModels::roughContact::roughContact
     parameters_(),
     referenceVelocity_(dict.getOrDefault<scalar>("referenceVelocity", 0)),
     forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
-    procBoxes_(Pstream::nProcs()),
     touching_(0),
     smallestGap_(GREAT),
     mostContacts_(0),
@@ -203,10 +123,6 @@ Foam::contactModels::roughContact::roughContact
     }
     parameters_.slipFloor = 1e-3*referenceVelocity_;
     setForceScale();
-
-    procBoxes_[Pstream::myProcNo()] = boundBox(cloud.mesh().points(), false);
-    Pstream::gatherList(procBoxes_);
-    Pstream::scatterList(procBoxes_);
 }
 
 
@@ -269,19 +185,28 @@ void Foam::contactModels::roughContact::update(const labelHashSet* only)
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     setForceScale();
 
-    states_.clear();
-    ids_.clear();
+    List<fiberRecord> mine(cloud_.size());
+    label i = 0;
     for (const fiberParticle& p : cloud_)
     {
-        states_.push_back(fiberRecord(p).body());
-        ids_.push_back(p.id());
+        mine[i++] = fiberRecord(p);
     }
-    const label nLocal = states_.size();
+    const label nLocal = mine.size();
     const scalar reach = l + D + max(parameters_.outerGap,
         parameters_.roughness);
-    if (Pstream::parRun())
+    states_.clear();
+    ids_.clear();
+    for
+    (
+        const List<fiberRecord>& records
+      : {mine, cloud_.halo().exchange(mine, reach, false)}
+    )
     {
-        exchangeHalo(reach);
+        for (const fiberRecord& r : records)
+        {
+            states_.push_back(r.body());
+            ids_.push_back(r.id);
+        }
     }
 
     bins_.reset

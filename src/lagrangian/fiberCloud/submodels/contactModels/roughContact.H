@@ -26,8 +26,9 @@ Description
     paper by w* (-mu |F_n| (I - nn).dv/w*).
 
     Neighbours: a cell list (bins at least l + D + outerGap wide) over the
-    local fibers and a halo of the other processors' fibers near this
-    processor's domain, with periodic images across the cyclic faces.
+    local fibers and the halo (processorHalo) of the other processors'
+    fibers that can touch them, with periodic images across the cyclic
+    faces.
 
     The normal law's linear branch has stiffness k = F_c/(2 delta); explicit
     in the positions, it is stable (damped) only below the step of
@@ -96,9 +97,6 @@ class roughContact
 
         scalar forceScaleFactor_;
 
-        //- Every processor's domain
-        List<boundBox> procBoxes_;
-
         //- Old states of the local and halo fibers, and their ids
         std::vector<fiberCore::bodyState> states_;
         std::vector<label> ids_;
@@ -141,9 +139,6 @@ class roughContact
 
         //- The normal law's stiffness F_c/(2 delta)
         scalar stiffness() const;
-
-        //- Add the other processors' fibers that can touch local ones
-        void exchangeHalo(const scalar reach);
 
 
 public:

@@ -258,49 +258,69 @@ void Foam::magneticModels::magneticChargeModel::holdFarPairs
 }
 
 
-void Foam::magneticModels::magneticChargeModel::fetchArrivedHeld
+void Foam::magneticModels::magneticChargeModel::handOverHeld
 (
+    const List<fiberRecord>& here,
     const List<fiberCore::magneticFiber>& mine
 )
 {
-    DynamicList<label> wanted;
-    for (const fiberCore::magneticFiber& f : mine)
+    labelHashSet ids(2*here.size());
+    for (const fiberRecord& r : here)
     {
-        if (!held_.found(f.id))
+        ids.insert(r.id);
+    }
+    DynamicList<heldRecord> departed;
+    forAllConstIters(held_, iter)
+    {
+        if (!ids.found(iter.key()))
         {
-            wanted.append(f.id);
+            departed.append(heldRecord(iter.key(), iter.val()));
         }
     }
-    if (!returnReduce(wanted.size() > 0, orOp<bool>()))
+    for (const heldRecord& r : departed)
     {
-        return;
+        held_.erase(r.id);
     }
-    // Each processor offers the held actions it summed for the fibers
-    // that have left it (a fiber it wants is not among its held)
-    DynamicList<heldRecord> offered;
-    for (const label id : allProcessors(labelList(wanted)))
+    for (const heldRecord& r : cloud_.halo().handOver(departed))
     {
-        if (held_.found(id))
-        {
-            offered.append(heldRecord(id, held_[id]));
-        }
-    }
-    for (const heldRecord& r : allProcessors(List<heldRecord>(offered)))
-    {
-        if (!held_.found(r.id))
+        if (ids.found(r.id))
         {
             held_.insert(r.id, r.action());
         }
     }
-    for (const label id : wanted)
+    for (const fiberCore::magneticFiber& f : mine)
     {
-        if (!held_.found(id))
+        if (!held_.found(f.id))
         {
             FatalErrorInFunction
-                << "fiber " << id << " has no held pole pairs on any"
-                << " processor" << exit(FatalError);
+                << "fiber " << f.id << " crossed from a processor more than"
+                << " a cell away within a sub-step, without its held pole"
+                << " pairs: lower deltaT" << exit(FatalError);
         }
     }
+}
+
+
+Foam::List<Foam::fiberRecord>
+Foam::magneticModels::magneticChargeModel::partnersOf
+(
+    const List<fiberRecord>& here
+) const
+{
+    if (settings_.cutoff <= 0 || checkCutoff_)
+    {
+        return allProcessors(here);
+    }
+    List<fiberRecord> partners(here);
+    partners.append
+    (
+        cloud_.halo().exchange
+        (
+            here, settings_.cutoff + cloud_.fiberDiameter(),
+            settings_.wallImages
+        )
+    );
+    return partners;
 }
 
 
@@ -316,10 +336,10 @@ void Foam::magneticModels::magneticChargeModel::update
     {
         records[i++] = fiberRecord(p);
     }
-    const List<fiberRecord> every(allProcessors(records));
+    const List<fiberRecord> partners(partnersOf(records));
     std::vector<fiberCore::magneticFiber> fibers;
-    fibers.reserve(every.size());
-    for (const fiberRecord& r : every)
+    fibers.reserve(partners.size());
+    for (const fiberRecord& r : partners)
     {
         fibers.push_back(r.magnetic());
     }
@@ -355,7 +375,7 @@ void Foam::magneticModels::magneticChargeModel::update
     }
     else if (holding)
     {
-        fetchArrivedHeld(mine);
+        handOverHeld(records, mine);
     }
 
     if (!only)

@@ -64,6 +64,7 @@ SourceFiles
 
 #include "magneticModel.H"
 #include "heldRecord.H"
+#include "fiberRecord.H"
 #include "periodicPoleSum.H"
 #include "vector.H"
 #include "HashTable.H"
@@ -160,9 +161,19 @@ class magneticChargeModel
             const List<fiberCore::magneticFiber>& fibers
         );
 
-        //- Fetch the held pairs of the fibers that came from another
-        //  processor during the step from the one that summed them
-        void fetchArrivedHeld(const List<fiberCore::magneticFiber>& mine);
+        //- Hand the held pairs of the fibers that left this processor
+        //  during the step to the one they went to; stop if one of mine
+        //  (to update) has none
+        void handOverHeld
+        (
+            const List<fiberRecord>& here,
+            const List<fiberCore::magneticFiber>& mine
+        );
+
+        //- The fibers whose pairs with this processor's are summed: its
+        //  own, then the halo within the cut-off (all without one, or
+        //  with checkCutoff's direct sum)
+        List<fiberRecord> partnersOf(const List<fiberRecord>& here) const;
 
         //- Sum the held pairs of the local fibers into held_; stop if
         //  the fluid step is beyond their stable step

@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    Foam::processorHalo
+
+Description
+    What a processor needs of the others' fibers, and no more. The halo:
+    the records of the fibers whose centre, or a wall image's centre, lies
+    within a reach of this processor's mesh (periodic in x and y); the
+    contact and magnetic pairs take their partners from it. The hand-over:
+    what a model keeps of a fiber that has crossed to another processor,
+    sent to the processors whose mesh lies within a cell of this one's.
+    Counts the bytes each processor receives, for the log.
+
+SourceFiles
+    processorHalo.C
+    processorHaloTemplates.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef processorHalo_H
+#define processorHalo_H
+
+#include "boundBox.H"
+#include "fiberRecord.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class fvMesh;
+class shearBox;
+
+/*---------------------------------------------------------------------------*\
+                        Class processorHalo Declaration
+\*---------------------------------------------------------------------------*/
+
+class processorHalo
+{
+    // Private Data
+
+        const shearBox& box_;
+
+        //- Bounds of each processor's mesh
+        List<boundBox> procBoxes_;
+
+        //- Processors whose mesh lies within a cell of this one's
+        labelList neighbours_;
+
+        //- Bytes this processor received, and the exchanges, this step
+        mutable scalar bytes_;
+        mutable label exchanges_;
+
+        //- Fiber records it received, and the exchanges of records
+        mutable label records_;
+        mutable label recordExchanges_;
+
+
+    // Private Member Functions
+
+        //- Whether a point, or its copies by a period in x and y, lies
+        //  within reach of a box
+        bool within(const boundBox& bb, const point& p, const scalar reach)
+            const;
+
+        //- Whether a fiber centred at c, or (with images) its wall images,
+        //  lies within reach of a processor's mesh
+        bool near
+        (
+            const label proci,
+            const point& c,
+            const scalar reach,
+            const bool images
+        ) const;
+
+        //- Receive what the processors sent, counting its bytes
+        template<class T>
+        List<T> receive(PstreamBuffers& buffers) const;
+
+
+public:
+
+    // Constructors
+
+        //- Gather the processors' mesh bounds
+        processorHalo(const fvMesh& mesh, const shearBox& box);
+
+
+    // Member Functions
+
+        //- The other processors' records within reach of this processor's
+        //  mesh, of their centres or (images) of their wall images'
+        List<fiberRecord> exchange
+        (
+            const List<fiberRecord>& mine,
+            const scalar reach,
+            const bool images
+        ) const;
+
+        //- Send the offered entries to the neighbour processors; what they
+        //  offered this one
+        template<class T>
+        List<T> handOver(const List<T>& offered) const;
+
+        //- Clear the counts for a new step
+        void newStep();
+
+        //- Log this step's bytes received per processor (mean, largest),
+        //  and the share of the other processors' fibers its halos took,
+        //  for the number of this processor's fibers
+        void report(const label nMine) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "processorHaloTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

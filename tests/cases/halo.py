@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""Test: the processors exchange halos, not every fiber, and the
+trajectories on 2, 4 and 8 of them equal the serial ones.
+
+A sheared box at volume fraction 0.5 % (about 2600 fibers, l/D 10, l a
+sixteenth of the box side) with contacts and magnetic charges cut off at
+1.2 l, with wall images, the far pairs held over the sub-steps and only
+the needing fibers sub-stepping. Decomposed (2 1 1), (2 1 2) and (2 2 2),
+one-way coupled: every fiber's history equals serial to 1e-10 relative,
+fibers cross processors, the bytes a processor receives per step fall
+with the process count, and its halos hold less than half of the other
+processors' fibers (gathering every fiber would hold all).
+"""
+
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_parallel, run_solver, set_linear_couette)
+from fiberfoam.jeffery import read_history  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PROPERTIES = "constant/fiberCloudProperties"
+SIDE = 4e-4
+LENGTH = 2.5e-5
+TOLERANCE = 1e-10
+DECOMPOSITIONS = {2: "(2 1 1)", 4: "(2 1 2)", 8: "(2 2 2)"}
+MAGNETIC = ("{ type magneticCharges; H0 1000; direction (0 0 1); "
+            "magnetisation { type saturating; susceptibility 1000; "
+            "saturation 1.7e6; } fieldTorque true; periodicShells 0; "
+            f"wallImages true; cutoff {1.2 * LENGTH}; "
+            f"nearRadius {0.8 * LENGTH}; }}")
+CONTACT = ("{ type roughContact; roughness 1.25e-7; friction 0.3; "
+           "frictionLaw coulomb; lubrication reynolds; outerGap 5e-7; }")
+def run_case(n_procs):
+    name = f"halo_{n_procs}" if n_procs > 1 else "halo_serial"
+    entries = [("caseParameters", n, SIDE) for n in ("Lx", "Ly", "Lz")]
+    entries += [("caseParameters", "Uwall", 1e-2),
+                (PROPERTIES, "fibers/length", LENGTH),
+                (PROPERTIES, "fibers/diameter", LENGTH / 10),
+                (PROPERTIES, "initialFibers",
+                 "{ type random; volumeFraction 0.005; seed 5; }"),
+                (PROPERTIES, "contact", CONTACT),
+                (PROPERTIES, "magnetic", MAGNETIC),
+                (PROPERTIES, "bodyForce/type", "none"),
+                (PROPERTIES, "particleInertia", "false"),
+                ("controlDict", "deltaT", 4e-4),
+                ("controlDict", "endTime", 4e-3),
+                ("controlDict", "writeInterval", 4e-3),
+                ("fvSolution", "solvers/p/tolerance", 1e-12)]
+    if n_procs > 1:
+        entries += [("decomposeParDict", "numberOfSubdomains", n_procs),
+                    ("decomposeParDict", "coeffs/n",
+                     DECOMPOSITIONS[n_procs])]
+    case = make_case(os.path.join(HERE, "fiberBox"),
+                     os.path.join(HERE, "runs", name), entries)
+    set_linear_couette(case)
+    if n_procs > 1:
+        run_parallel(case, n_procs)
+    else:
+        run_solver(case)
+    with open(os.path.join(case, "log.fiberFoam")) as f:
+        log = f.read()
+    halos = [(float(b), float(s)) for b, s in re.findall(
+        r"halo: (\S+) bytes received per processor .* held (\S+) of", log)]
+    return read_history(os.path.join(
+        case, "postProcessing/fiberCloud/0/fiberHistory.dat")), halos
+
+
+def crossed_processors(history, n_fibers):
+    """Whether a fiber crossed the mid-plane x or z (not by wrapping)."""
+    crossed = False
+    for c in ("x", "z"):
+        v = history[c].reshape(-1, n_fibers) - 0.5 * SIDE
+        step = np.abs(np.diff(v, axis=0)) < 0.25 * SIDE
+        crossed |= bool(np.any((np.sign(v[1:]) != np.sign(v[:-1])) & step))
+    return crossed
+
+
+def main():
+    serial, _ = run_case(1)
+    n_fibers = int(np.sum(serial["t"] == serial["t"][0]))
+    failures = 0
+    received = {}
+    for n_procs in DECOMPOSITIONS:
+        history, halos = run_case(n_procs)
+        same_rows = (history["t"].size == serial["t"].size and np.all(
+            history["fiberId"] == serial["fiberId"]))
+        worst = np.inf
+        if same_rows:
+            worst = max(
+                np.abs(history[c] - serial[c]).max()
+                / np.abs(serial[c]).max()
+                for c in ("x", "y", "z", "axis_x", "axis_y", "axis_z",
+                          "U_x", "U_y", "U_z"))
+        crossed = crossed_processors(history, n_fibers)
+        received[n_procs] = np.mean([b for b, _ in halos]) if halos else 0
+        share = max((s for _, s in halos), default=1)
+        ok = same_rows and worst <= TOLERANCE and crossed and share < 0.5
+        failures += not ok
+        print(f"{n_procs} processors {DECOMPOSITIONS[n_procs]}: max relative "
+              f"difference from serial {worst:.2e} (tolerance "
+              f"{TOLERANCE:g}); fibers crossed processors {crossed}; "
+              f"{received[n_procs]:.4g} bytes received per processor and "
+              f"step, the halos at most {share:.3f} of the other "
+              f"processors' fibers (tolerance 0.5): "
+              f"{'PASS' if ok else 'FAIL'}")
+    counts = list(received.values())
+    falling = all(b < a for a, b in zip(counts, counts[1:]))
+    failures += not falling
+    print(f"bytes received per processor fall with the process count "
+          f"({', '.join(f'{b:.4g}' for b in counts)}): "
+          f"{'PASS' if falling else 'FAIL'}")
+    print(f"{1 + len(DECOMPOSITIONS) - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
