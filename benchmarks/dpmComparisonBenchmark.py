@@ -122,11 +122,12 @@ def box_side(number):
             / VOLUME_FRACTION) ** (1 / 3)
 
 
-def fiber_run(name, scene, steps, number, check=False):
-    """A fiberFoam scene: seconds per step, sub-steps per step (median),
-    the cloud's seconds per step by component (means over the steps after
-    the first), the pole-pole evaluations of the last step, and the held
-    pairs' largest force error (with check)."""
+def fiber_run(name, scene, steps, number, check=False, layout=None):
+    """A fiberFoam scene (on the processors of layout, if given): seconds
+    per step, sub-steps per step (median), the cloud's seconds per step by
+    component (means over the steps after the first), the pole-pole
+    evaluations of the last step, and the held pairs' largest force error
+    (with check)."""
     contact, cutoff, near, fibers, _ = SCENES[scene]
     side = box_side(number)
     extra = [(PROPERTIES, "fibers/length", LENGTH),
@@ -138,7 +139,8 @@ def fiber_run(name, scene, steps, number, check=False):
     if cutoff:
         extra.append((PROPERTIES, "magnetic", MAGNETIC.format(
             cutoff=cutoff, near=near, check=str(check).lower())))
-    run(name, 16, steps, number, "twoWay", contact, side, extra)
+    run(name, 16, steps, number, "twoWay", contact, side, extra,
+        layout=layout)
     with open(os.path.join(case_dir(name), "log.fiberFoam")) as f:
         log = f.read()
     sub = [int(n) for n in re.findall(r"fiberCloud: (\d+) sub-steps", log)]

@@ -32,7 +32,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_solver  # noqa: E402
+from fiberfoam.cases import make_case, run_parallel, run_solver  # noqa: E402
 from fiberfoam.foamFields import run as foam_run  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -52,10 +52,11 @@ def step_times(log):
 
 
 def run(name, cells, steps, number, coupling, contact="{ type none; }",
-        side=1e-3, extra=(), peak_memory=False):
+        side=1e-3, extra=(), peak_memory=False, layout=None):
     """Run the scene; the cloud's time over the steps after the first, the
     whole time over them, and the last step's sub-steps. With peak_memory
-    the solver's peak resident memory [kB] goes to log.peakMemory."""
+    the solver's peak resident memory [kB] goes to log.peakMemory; with a
+    layout (nx, ny, nz) it runs on that many processors."""
     entries = [
         ("caseParameters", "Lx", side), ("caseParameters", "Ly", side),
         ("caseParameters", "Lz", side),
@@ -73,8 +74,15 @@ def run(name, cells, steps, number, coupling, contact="{ type none; }",
         (PROPERTIES, "initialFibers",
          f"{{ type {'random' if number else 'none'}; number {number}; "
          "seed 1; }")] + list(extra)
+    if layout:
+        entries += [("decomposeParDict", "numberOfSubdomains",
+                     int(np.prod(layout))),
+                    ("decomposeParDict", "coeffs/n",
+                     "({} {} {})".format(*layout))]
     case = make_case(TEMPLATE, os.path.join(HERE, "runs", name), entries)
-    if peak_memory:
+    if layout:
+        run_parallel(case, int(np.prod(layout)))
+    elif peak_memory:
         foam_run(case, "/usr/bin/time", "-f", "%M", "-o", "log.peakMemory",
                  "fiberFoam", log="log.fiberFoam")
     else:

@@ -34,12 +34,9 @@ vorticityPotential::vectorGrid Foam::boxFlowMap::toGrid
     // Each processor fills its own cells; the sum over processors, where
     // every entry has one contribution, is the whole field exactly
     List<vector> lattice(grid_.nCells(), Zero);
-    for (label i = 0; i < grid_.nCells(); ++i)
+    forAll(f, celli)
     {
-        if (box_.ownerProc(i) == Pstream::myProcNo())
-        {
-            lattice[i] = f[box_.ownerCell(i)];
-        }
+        lattice[box_.cellIndex(celli)] = f[celli];
     }
     Pstream::listCombineGather(lattice, plusEqOp<vector>());
     Pstream::listCombineScatter(lattice);
@@ -62,13 +59,10 @@ void Foam::boxFlowMap::toField
     volVectorField& f
 ) const
 {
-    for (label i = 0; i < grid_.nCells(); ++i)
+    forAll(f, celli)
     {
-        if (box_.ownerProc(i) == Pstream::myProcNo())
-        {
-            f[box_.ownerCell(i)] =
-                vector(cells[0][i], cells[1][i], cells[2][i]);
-        }
+        const label i = box_.cellIndex(celli);
+        f[celli] = vector(cells[0][i], cells[1][i], cells[2][i]);
     }
     f.correctBoundaryConditions();
 }

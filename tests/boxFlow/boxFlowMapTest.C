@@ -35,7 +35,8 @@ int main(int argc, char *argv[])
         IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ),
         mesh
     );
-    const shearBox box(mesh);
+    // Mapping the lattice cells within two cells of this processor's
+    const shearBox box(mesh, mesh.bounds().span().x()/1e3);
     const boxFlowMap map(box);
     const vorticityPotential::boxGrid& grid = map.grid();
     label failures = 0;
@@ -126,6 +127,106 @@ int main(int argc, char *argv[])
            .norm(),
             map.wallVelocity(U, 0).norm()
         )/mag(top)
+    );
+
+    // Each lattice cell within two of a local one (periodic in x and y)
+    // maps to the processor and cell whose centre it is
+    labelHashSet near;
+    forAll(mesh.C(), celli)
+    {
+        const label i = box.cellIndex(celli);
+        const FixedList<label, 3> ijk
+        ({
+            i % box.n()[0], (i/box.n()[0]) % box.n()[1],
+            i/(box.n()[0]*box.n()[1])
+        });
+        for (label dk = -2; dk <= 2; ++dk)
+        {
+            for (label dj = -2; dj <= 2; ++dj)
+            {
+                for (label di = -2; di <= 2; ++di)
+                {
+                    const label k = ijk[2] + dk;
+                    if (k >= 0 && k < box.n()[2])
+                    {
+                        near.insert
+                        (
+                            box.index
+                            ({
+                                int((ijk[0] + di + box.n()[0]) % box.n()[0]),
+                                int((ijk[1] + dj + box.n()[1]) % box.n()[1]),
+                                int(k)
+                            })
+                        );
+                    }
+                }
+            }
+        }
+    }
+    PstreamBuffers requests(Pstream::commsTypes::nonBlocking);
+    List<labelList> indices(Pstream::nProcs());
+    {
+        List<DynamicList<label>> cells(Pstream::nProcs());
+        List<DynamicList<label>> sorted(Pstream::nProcs());
+        for (const label i : near.sortedToc())
+        {
+            const labelPair owner
+            (
+                box.owner
+                ({{
+                    int(i % box.n()[0]), int((i/box.n()[0]) % box.n()[1]),
+                    int(i/(box.n()[0]*box.n()[1]))
+                }})
+            );
+            cells[owner.first()].append(owner.second());
+            sorted[owner.first()].append(i);
+        }
+        forAll(cells, proci)
+        {
+            indices[proci] = sorted[proci];
+            UOPstream toProc(proci, requests);
+            toProc << labelList(cells[proci]);
+        }
+    }
+    requests.finishedSends();
+    PstreamBuffers replies(Pstream::commsTypes::nonBlocking);
+    forAll(indices, proci)
+    {
+        UIPstream fromProc(proci, requests);
+        const labelList cells(fromProc);
+        UOPstream toProc(proci, replies);
+        toProc << pointField(mesh.C().primitiveField(), cells);
+    }
+    replies.finishedSends();
+    scalar mapError = 0;
+    forAll(indices, proci)
+    {
+        UIPstream fromProc(proci, replies);
+        const pointField centres(fromProc);
+        forAll(centres, n)
+        {
+            const label i = indices[proci][n];
+            const vector expected
+            (
+                box.origin()
+              + cmptMultiply
+                (
+                    vector
+                    (
+                        i % box.n()[0] + 0.5,
+                        (i/box.n()[0]) % box.n()[1] + 0.5,
+                        i/(box.n()[0]*box.n()[1]) + 0.5
+                    ),
+                    vector(box.spacing(0), box.spacing(1), box.spacing(2))
+                )
+            );
+            mapError = max(mapError, mag(centres[n] - expected));
+        }
+    }
+    check
+    (
+        "lattice cells near a processor's map to their owner",
+        returnReduce(mapError, maxOp<scalar>())/box.L().x()
     );
 
     if (failures)

@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """Test: boxFlowMap, the map between a case's cells and the
 vorticity-vector-potential grid, on tests/cases/fiberBox's mesh, serially
-and on two processes (boxFlowMapTest: the cell centres in lattice order on
-every processor, a field to the grid and back, a node list to the grid and
-back, the walls' velocities read off U)."""
+and on two and four processes (boxFlowMapTest: the cell centres in
+lattice order on every processor, a field to the grid and back, a node
+list to the grid and back, the walls' velocities read off U, and the
+lattice cells within two of a processor's mapped to their owner and its
+cell)."""
 
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import make_case, run_parallel, run_solver  # noqa: E402
+from fiberfoam.foamFields import set_entry  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -19,7 +22,7 @@ def passed(case, log):
     checks = [line for line in text.splitlines()
               if line.startswith("boxFlowMapTest:")]
     print("\n".join(checks))
-    return len(checks) == 4 and all(c.endswith("PASS") for c in checks)
+    return len(checks) == 5 and all(c.endswith("PASS") for c in checks)
 
 
 def main():
@@ -27,9 +30,13 @@ def main():
                      os.path.join(HERE, "runs", "boxFlowMap"))
     run_solver(case, "boxFlowMapTest")
     ok = passed(case, "log.boxFlowMapTest")
-    run_parallel(case, 2, "boxFlowMapTest")
-    ok = passed(case, "log.boxFlowMapTest") and ok
-    print(f"boxFlowMap serial and on 2 processes: {'PASS' if ok else 'FAIL'}")
+    for n_procs, layout in ((2, "(2 1 1)"), (4, "(2 2 1)")):
+        set_entry(case, "decomposeParDict", "numberOfSubdomains", n_procs)
+        set_entry(case, "decomposeParDict", "coeffs/n", layout)
+        run_parallel(case, n_procs, "boxFlowMapTest")
+        ok = passed(case, "log.boxFlowMapTest") and ok
+    print(f"boxFlowMap serial and on 2 and 4 processes: "
+          f"{'PASS' if ok else 'FAIL'}")
     return 0 if ok else 1
 
 

@@ -108,7 +108,7 @@ if
 }
 
 Info<< "Reading the shear box\n" << endl;
-const shearBox box(mesh);
+const shearBox box(mesh, 0);
 const boxFlowMap boxMap(box);
 
 vorticityPotential::vorticityPotentialFlow flow

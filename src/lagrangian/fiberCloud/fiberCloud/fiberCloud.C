@@ -809,7 +809,8 @@ Foam::fiberCloud::fiberCloud(const word& cloudName, const volVectorField& U)
         orientationSchemeNames.get("orientationScheme", dict_),
         particleInertia_
     ),
-    box_(mesh_),
+    // The deposits' points lie within D/2 of their fiber's centre
+    box_(mesh_, diameter_),
     halo_(mesh_, box_),
     maxSubCycles_(dict_.getOrDefault<label>("maxSubCycles", 100)),
     subStepFraction_(dict_.getOrDefault<scalar>("subStepFraction", 1)),
@@ -1179,8 +1180,13 @@ void Foam::fiberCloud::evolve()
         if (only)
         {
             Info<< ", taken by " << returnReduce(only->size(), sumOp<label>())
-                << " of " << nFibers()
-                << " fibers";
+                << " of " << nFibers() << " fibers";
+            if (Pstream::parRun())
+            {
+                Info<< " (at most "
+                    << returnReduce(only->size(), maxOp<label>())
+                    << " on a processor)";
+            }
         }
         Info<< endl;
     }
@@ -1212,6 +1218,15 @@ void Foam::fiberCloud::evolve()
     Info<< "fiberCloud: " << N << " fibers, mean |U| "
         << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << ", took "
         << took << " s" << endl;
+    if (Pstream::parRun())
+    {
+        // The load balance: each processor's time outside the exchanges
+        const scalar busy = took - halo_.seconds();
+        Info<< "fiberCloud: processors busy outside the exchanges "
+            << returnReduce(busy, sumOp<scalar>())/Pstream::nProcs()
+            << " s on average, at most " << returnReduce(busy, maxOp<scalar>())
+            << " s" << endl;
+    }
     // The momentum balance is checked to round-off
     const fullPrecisionLog balance;
     Info<< "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "

@@ -17,20 +17,23 @@ License
 namespace
 {
 
-// Distance between two boxes, or from a point (a box of zero size) to one
-Foam::scalar gap(const Foam::boundBox& a, const Foam::boundBox& b)
+// Distance from x to the interval [lo, hi] (zero inside)
+Foam::scalar outside(const Foam::scalar x, const Foam::scalar lo,
+    const Foam::scalar hi)
 {
-    Foam::scalar d2 = 0;
-    for (Foam::direction c = 0; c < 3; ++c)
-    {
-        const Foam::scalar out = Foam::max
-        (
-            Foam::max(a.min()[c] - b.max()[c], b.min()[c] - a.max()[c]),
-            0
-        );
-        d2 += out*out;
-    }
-    return Foam::sqrt(d2);
+    return Foam::max(Foam::max(lo - x, x - hi), 0);
+}
+
+
+// The same for the nearest of x's copies by a period L
+Foam::scalar outsidePeriodic(const Foam::scalar x, const Foam::scalar lo,
+    const Foam::scalar hi, const Foam::scalar L)
+{
+    return Foam::min
+    (
+        outside(x, lo, hi),
+        Foam::min(outside(x - L, lo, hi), outside(x + L, lo, hi))
+    );
 }
 
 } // End anonymous namespace
@@ -38,63 +41,59 @@ Foam::scalar gap(const Foam::boundBox& a, const Foam::boundBox& b)
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-bool Foam::processorHalo::within
+Foam::scalar Foam::processorHalo::distance
 (
     const boundBox& bb,
     const point& p,
-    const scalar reach
-) const
-{
-    const vector& L = box_.L();
-    for (const scalar sx : {-L.x(), 0.0, L.x()})
-    {
-        for (const scalar sy : {-L.y(), 0.0, L.y()})
-        {
-            const point q(p + vector(sx, sy, 0));
-            if (gap(bb, boundBox(q, q)) < reach)
-            {
-                return true;
-            }
-        }
-    }
-    return false;
-}
-
-
-bool Foam::processorHalo::near
-(
-    const label proci,
-    const point& c,
-    const scalar reach,
     const bool images
 ) const
 {
-    const boundBox& bb = procBoxes_[proci];
-    if (within(bb, c, reach))
+    // Separable: the nearest copy in each direction
+    const vector& L = box_.L();
+    const scalar dx = outsidePeriodic(p.x(), bb.min().x(), bb.max().x(), L.x());
+    const scalar dy = outsidePeriodic(p.y(), bb.min().y(), bb.max().y(), L.y());
+    scalar dz = outside(p.z(), bb.min().z(), bb.max().z());
+    if (images)
     {
-        return true;
-    }
-    if (!images)
-    {
-        return false;
-    }
-    // Mirrored in either wall, and translated by twice the gap
-    const scalar H = box_.L().z();
-    for
-    (
-        const scalar z
-      : {
-            2*box_.zMin() - c.z(), 2*box_.zMax() - c.z(),
-            c.z() - 2*H, c.z() + 2*H
-        }
-    )
-    {
-        if (within(bb, point(c.x(), c.y(), z), reach))
+        // Mirrored in either wall, and translated by twice the gap
+        const scalar H = L.z();
+        for
+        (
+            const scalar z
+          : {
+                2*box_.zMin() - p.z(), 2*box_.zMax() - p.z(),
+                p.z() - 2*H, p.z() + 2*H
+            }
+        )
         {
-            return true;
+            dz = min(dz, outside(z, bb.min().z(), bb.max().z()));
         }
     }
-    return false;
+    return Foam::sqrt(sqr(dx) + sqr(dy) + sqr(dz));
+}
+
+
+Foam::scalar Foam::processorHalo::distance
+(
+    const boundBox& a,
+    const boundBox& b
+) const
+{
+    // b's copies by a period in x and y; the nearest in each direction
+    const vector& L = box_.L();
+    scalar d2 = 0;
+    for (direction c = 0; c < 3; ++c)
+    {
+        const scalar width = b.max()[c] - b.min()[c];
+        const scalar lo = a.min()[c] - width, hi = a.max()[c];
+        d2 += sqr
+        (
+            c < 2
+          ? outsidePeriodic(b.min()[c], lo, hi, L[c])
+          : outside(b.min()[c], lo, hi)
+        );
+    }
+    return Foam::sqrt(d2);
 }
 
 
@@ -107,7 +106,8 @@ Foam::processorHalo::processorHalo(const fvMesh& mesh, const shearBox& box)
     bytes_(0),
     exchanges_(0),
     records_(0),
-    recordExchanges_(0)
+    recordExchanges_(0),
+    seconds_(0)
 {
     const label me = Pstream::myProcNo();
     procBoxes_[me] = boundBox(mesh.points(), false);
@@ -120,20 +120,7 @@ Foam::processorHalo::processorHalo(const fvMesh& mesh, const shearBox& box)
     DynamicList<label> neighbours;
     forAll(procBoxes_, proci)
     {
-        const vector& L = box.L();
-        bool touching = false;
-        for (const scalar sx : {-L.x(), 0.0, L.x()})
-        {
-            for (const scalar sy : {-L.y(), 0.0, L.y()})
-            {
-                const vector s(sx, sy, 0);
-                const boundBox& bb = procBoxes_[proci];
-                touching = touching
-                 || gap(procBoxes_[me], boundBox(bb.min() + s, bb.max() + s))
-                  <= cell;
-            }
-        }
-        if (proci != me && touching)
+        if (proci != me && distance(procBoxes_[me], procBoxes_[proci]) <= cell)
         {
             neighbours.append(proci);
         }
@@ -155,6 +142,7 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
     {
         return List<fiberRecord>();
     }
+    const clockValue start(clockValue::now());
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     forAll(procBoxes_, proci)
     {
@@ -165,7 +153,7 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
         DynamicList<fiberRecord> send;
         for (const fiberRecord& r : mine)
         {
-            if (near(proci, r.centre, reach, images))
+            if (distance(procBoxes_[proci], r.centre, images) < reach)
             {
                 send.append(r);
             }
@@ -179,6 +167,7 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
     const List<fiberRecord> halo(receive<fiberRecord>(buffers));
     records_ += halo.size();
     ++recordExchanges_;
+    seconds_ += double(start.elapsed());
     return halo;
 }
 
@@ -189,6 +178,7 @@ void Foam::processorHalo::newStep()
     exchanges_ = 0;
     records_ = 0;
     recordExchanges_ = 0;
+    seconds_ = 0;
 }
 
 
@@ -208,7 +198,10 @@ void Foam::processorHalo::report(const label nMine) const
         << " exchanges, at most " << returnReduce(bytes_, maxOp<scalar>())
         << "; the halos held "
         << returnReduce(share, sumOp<scalar>())/Pstream::nProcs()
-        << " of the other processors' fibers" << endl;
+        << " of the other processors' fibers; "
+        << returnReduce(seconds_, sumOp<scalar>())/Pstream::nProcs()
+        << " s in them (at most " << returnReduce(seconds_, maxOp<scalar>())
+        << ")" << endl;
 }
 
 

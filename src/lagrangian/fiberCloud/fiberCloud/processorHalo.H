@@ -27,6 +27,7 @@ SourceFiles
 #define processorHalo_H
 
 #include "boundBox.H"
+#include "clockValue.H"
 #include "fiberRecord.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -61,23 +62,23 @@ class processorHalo
         mutable label records_;
         mutable label recordExchanges_;
 
+        //- Seconds in the exchanges this step (packing, waiting, reading)
+        mutable scalar seconds_;
+
 
     // Private Member Functions
 
-        //- Whether a point, or its copies by a period in x and y, lies
-        //  within reach of a box
-        bool within(const boundBox& bb, const point& p, const scalar reach)
-            const;
-
-        //- Whether a fiber centred at c, or (with images) its wall images,
-        //  lies within reach of a processor's mesh
-        bool near
+        //- Distance from a box to a point's nearest copy by a period in
+        //  x and y, or (with images) of its wall images' copies
+        scalar distance
         (
-            const label proci,
-            const point& c,
-            const scalar reach,
+            const boundBox& bb,
+            const point& p,
             const bool images
         ) const;
+
+        //- Distance between box a and box b's nearest copy by a period
+        scalar distance(const boundBox& a, const boundBox& b) const;
 
         //- Receive what the processors sent, counting its bytes
         template<class T>
@@ -111,9 +112,12 @@ public:
         //- Clear the counts for a new step
         void newStep();
 
+        //- Seconds this processor spent in the exchanges this step
+        scalar seconds() const { return seconds_; }
+
         //- Log this step's bytes received per processor (mean, largest),
-        //  and the share of the other processors' fibers its halos took,
-        //  for the number of this processor's fibers
+        //  the share of the other processors' fibers its halos took, for
+        //  the number of this processor's fibers, and the seconds spent
         void report(const label nMine) const;
 };
 

@@ -41,6 +41,7 @@ Foam::List<T> Foam::processorHalo::handOver(const List<T>& offered) const
     {
         return List<T>();
     }
+    const clockValue start(clockValue::now());
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     if (offered.size())
     {
@@ -50,7 +51,9 @@ Foam::List<T> Foam::processorHalo::handOver(const List<T>& offered) const
             toProc << offered;
         }
     }
-    return receive<T>(buffers);
+    const List<T> received(receive<T>(buffers));
+    seconds_ += double(start.elapsed());
+    return received;
 }
 
 

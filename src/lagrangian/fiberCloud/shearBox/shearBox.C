@@ -173,36 +173,9 @@ void Foam::shearBox::indexCells()
 }
 
 
-void Foam::shearBox::mapOwners()
-{
-    List<labelList> procIndices(Pstream::nProcs());
-    procIndices[Pstream::myProcNo()] = cellIndex_;
-    Pstream::gatherList(procIndices);
-    Pstream::scatterList(procIndices);
-
-    ownerProc_.setSize(nCells(), -1);
-    ownerCell_.setSize(nCells(), -1);
-    forAll(procIndices, proci)
-    {
-        forAll(procIndices[proci], celli)
-        {
-            const label i = procIndices[proci][celli];
-            if (ownerProc_[i] != -1)
-            {
-                FatalErrorInFunction
-                    << "two cells share the lattice position " << i
-                    << exit(FatalError);
-            }
-            ownerProc_[i] = proci;
-            ownerCell_[i] = celli;
-        }
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::shearBox::shearBox(const fvMesh& mesh)
+Foam::shearBox::shearBox(const fvMesh& mesh, const scalar stencilReach)
 :
     mesh_(mesh)
 {
@@ -212,7 +185,17 @@ Foam::shearBox::shearBox(const fvMesh& mesh)
 
     checkPatches();
     indexCells();
-    mapOwners();
+    const scalar h = min(spacing(0), min(spacing(1), spacing(2)));
+    owners_.reset
+    (
+        new latticeOwners(n_, cellIndex_, 1 + label(std::ceil(stencilReach/h)))
+    );
+    if (Pstream::parRun())
+    {
+        Info<< "    lattice: each processor maps at most "
+            << returnReduce(owners_->size(), maxOp<label>()) << " of the "
+            << nCells() << " cells" << endl;
+    }
 }
 
 

@@ -13,7 +13,8 @@ Description
     axis-aligned box of uniform hexahedral cells, cyclic in x and y, with
     wall patches at z = zMin and z = zMax. Gives the lattice (origin,
     lengths, cell counts) for the deposition kernel, the periodic wrapping,
-    and where each lattice cell lives (processor, local cell) in parallel.
+    and where the lattice cells near this processor's live (processor,
+    local cell: latticeOwners) in parallel.
 
 SourceFiles
     shearBox.C
@@ -25,6 +26,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "boxKernel.H"
+#include "latticeOwners.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -51,9 +53,9 @@ class shearBox
         //- Lattice index of each local cell
         labelList cellIndex_;
 
-        //- Processor and local cell of each lattice index
-        labelList ownerProc_;
-        labelList ownerCell_;
+        //- Processor and local cell of the lattice cells near this
+        //  processor's
+        autoPtr<latticeOwners> owners_;
 
 
     // Private Member Functions
@@ -64,16 +66,16 @@ class shearBox
         //- Lattice indices of the local cells; stop if not uniform
         void indexCells();
 
-        //- Processor and local cell of every lattice index
-        void mapOwners();
+
 
 
 public:
 
     // Constructors
 
-        //- Read off and check the mesh
-        explicit shearBox(const fvMesh& mesh);
+        //- Read off and check the mesh; map the lattice cells within
+        //  stencilReach [m] (and the kernel's cell) of this processor's
+        shearBox(const fvMesh& mesh, const scalar stencilReach);
 
 
     // Member Functions
@@ -96,9 +98,15 @@ public:
             return ijk[0] + n_[0]*(ijk[1] + n_[1]*ijk[2]);
         }
 
-        //- Processor owning a lattice cell, and its local cell there
-        label ownerProc(const label index) const { return ownerProc_[index]; }
-        label ownerCell(const label index) const { return ownerCell_[index]; }
+        //- Lattice index of a local cell
+        label cellIndex(const label celli) const { return cellIndex_[celli]; }
+
+        //- Processor owning a lattice cell near this processor's, and its
+        //  local cell there
+        labelPair owner(const std::array<int, 3>& ijk) const
+        {
+            return owners_->owner(ijk);
+        }
 
         //- Cloud-in-cell deposition kernel on this lattice
         fiberCore::boxKernel kernel() const;

@@ -92,25 +92,25 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
     for (std::size_t k = 0; k < cells.size(); ++k)
     {
         const fiberCore::kernelWeight& c = cells[k];
-        const label index = box.index(c.ijk);
+        const labelPair owner(box.owner(c.ijk));
         const vector fc(c.weight*f);
         const scalar kc(rates[k].weight*heldDrag);
-        if (box.ownerProc(index) == Pstream::myProcNo())
+        if (owner.first() == Pstream::myProcNo())
         {
-            source_[box.ownerCell(index)] += fc;
-            dragRate_[box.ownerCell(index)] += kc;
+            source_[owner.second()] += fc;
+            dragRate_[owner.second()] += kc;
         }
         else
         {
-            remote_[box.ownerProc(index)].append
+            remote_[owner.first()].append
             (
-                Tuple2<label, vector>(box.ownerCell(index), fc)
+                Tuple2<label, vector>(owner.second(), fc)
             );
             if (heldDrag > 0)
             {
-                remoteDrag_[box.ownerProc(index)].append
+                remoteDrag_[owner.first()].append
                 (
-                    Tuple2<label, scalar>(box.ownerCell(index), kc)
+                    Tuple2<label, scalar>(owner.second(), kc)
                 );
             }
         }

@@ -304,10 +304,11 @@ void Foam::magneticModels::magneticChargeModel::handOverHeld
 Foam::List<Foam::fiberRecord>
 Foam::magneticModels::magneticChargeModel::partnersOf
 (
-    const List<fiberRecord>& here
+    const List<fiberRecord>& here,
+    const scalar reach
 ) const
 {
-    if (settings_.cutoff <= 0 || checkCutoff_)
+    if (reach <= 0 || checkCutoff_)
     {
         return allProcessors(here);
     }
@@ -316,8 +317,7 @@ Foam::magneticModels::magneticChargeModel::partnersOf
     (
         cloud_.halo().exchange
         (
-            here, settings_.cutoff + cloud_.fiberDiameter(),
-            settings_.wallImages
+            here, reach + cloud_.fiberDiameter(), settings_.wallImages
         )
     );
     return partners;
@@ -336,7 +336,15 @@ void Foam::magneticModels::magneticChargeModel::update
     {
         records[i++] = fiberRecord(p);
     }
-    const List<fiberRecord> partners(partnersOf(records));
+    // The pairs summed at this sub-step: within the cut-off, or nearer
+    // than nearRadius with the rest held; the whole sum, where needed
+    const bool holding = nearRadius_ > 0;
+    const bool wholeSum = holding && (fluidStep || checkHeldPairs_);
+    const scalar reach = holding ? nearRadius_ : settings_.cutoff;
+    const List<fiberRecord> partners
+    (
+        partnersOf(records, wholeSum ? settings_.cutoff : reach)
+    );
     std::vector<fiberCore::magneticFiber> fibers;
     fibers.reserve(partners.size());
     for (const fiberRecord& r : partners)
@@ -360,15 +368,9 @@ void Foam::magneticModels::magneticChargeModel::update
     }
     ++updates_;
 
-    // The pairs summed at this sub-step: within the cut-off, or nearer
-    // than nearRadius with the rest held; the whole sum, where needed
-    const bool holding = nearRadius_ > 0;
-    const scalar reach = holding ? nearRadius_ : settings_.cutoff;
     const fiberCore::periodicPoleSum& sum = sumOf(sum_, fibers, reach);
     const fiberCore::periodicPoleSum* whole =
-        holding && (fluidStep || checkHeldPairs_)
-      ? &sumOf(wholeSum_, fibers, settings_.cutoff)
-      : nullptr;
+        wholeSum ? &sumOf(wholeSum_, fibers, settings_.cutoff) : nullptr;
     if (holding && fluidStep)
     {
         holdFarPairs(*whole, mine);

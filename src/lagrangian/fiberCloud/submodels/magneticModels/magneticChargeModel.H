@@ -171,9 +171,14 @@ class magneticChargeModel
         );
 
         //- The fibers whose pairs with this processor's are summed: its
-        //  own, then the halo within the cut-off (all without one, or
-        //  with checkCutoff's direct sum)
-        List<fiberRecord> partnersOf(const List<fiberRecord>& here) const;
+        //  own, then the halo within reach (the cut-off, or nearRadius at
+        //  the sub-steps that hold the rest; all for reach 0 or with
+        //  checkCutoff's direct sum)
+        List<fiberRecord> partnersOf
+        (
+            const List<fiberRecord>& here,
+            const scalar reach
+        ) const;
 
         //- Sum the held pairs of the local fibers into held_; stop if
         //  the fluid step is beyond their stable step

@@ -30,14 +30,18 @@ namespace samplingModels
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 const Foam::FixedList<Foam::scalar, 12>&
-Foam::samplingModels::latticeSampling::values(const label index) const
+Foam::samplingModels::latticeSampling::values
+(
+    const std::array<int, 3>& ijk
+) const
 {
     const shearBox& box = cloud_.box();
-    if (box.ownerProc(index) == Pstream::myProcNo())
+    const labelPair owner(box.owner(ijk));
+    if (owner.first() == Pstream::myProcNo())
     {
-        return local_[box.ownerCell(index)];
+        return local_[owner.second()];
     }
-    return remote_[index];
+    return remote_[box.index(ijk)];
 }
 
 
@@ -64,6 +68,7 @@ void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
     if (U.time().timeIndex() != timeIndex_)
     {
         timeIndex_ = U.time().timeIndex();
+        remote_.clear();
         const volTensorField gradU(fvc::grad(U));
         local_.setSize(U.size());
         forAll(local_, celli)
@@ -79,15 +84,15 @@ void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
         }
     }
 
-    remote_.clear();
     if (!Pstream::parRun())
     {
         return;
     }
 
-    // The stencil cells of this processor's fibers that others own
+    // The stencil cells of this processor's fibers that others own, and
+    // this step has not fetched yet: by lattice index, their owner's cell
     const shearBox& box = cloud_.box();
-    List<labelHashSet> wanted(Pstream::nProcs());
+    List<Map<label>> wanted(Pstream::nProcs());
     for (const fiberParticle& p : cloud_)
     {
         for
@@ -96,57 +101,59 @@ void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
           : kernel_.weights(toEigen(p.position()))
         )
         {
+            const labelPair owner(box.owner(w.ijk));
             const label index = box.index(w.ijk);
-            if (box.ownerProc(index) != Pstream::myProcNo())
+            if (owner.first() != Pstream::myProcNo() && !remote_.found(index))
             {
-                wanted[box.ownerProc(index)].insert(index);
+                wanted[owner.first()].set(index, owner.second());
             }
         }
     }
 
-    // Send the requests, answer the others' with values, then collect
+    // Send the owners their cells asked for, answer the others' with
+    // values, then collect
     List<labelList> requested(Pstream::nProcs());
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(wanted, proci)
     {
-        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-        forAll(wanted, proci)
+        if (proci != Pstream::myProcNo())
         {
-            if (proci != Pstream::myProcNo())
+            requested[proci] = wanted[proci].sortedToc();
+            labelList cells(requested[proci].size());
+            forAll(cells, i)
             {
-                requested[proci] = wanted[proci].sortedToc();
-                UOPstream toProc(proci, buffers);
-                toProc << requested[proci];
+                cells[i] = wanted[proci][requested[proci][i]];
             }
+            UOPstream toProc(proci, buffers);
+            toProc << cells;
         }
-        buffers.finishedSends();
+    }
+    buffers.finishedSends();
 
-        PstreamBuffers replies(Pstream::commsTypes::nonBlocking);
-        forAll(wanted, proci)
+    PstreamBuffers replies(Pstream::commsTypes::nonBlocking);
+    forAll(wanted, proci)
+    {
+        if (proci != Pstream::myProcNo())
         {
-            if (proci != Pstream::myProcNo())
-            {
-                UIPstream fromProc(proci, buffers);
-                const labelList indices(fromProc);
-                List<FixedList<scalar, 12>> answer(indices.size());
-                forAll(indices, i)
-                {
-                    answer[i] = local_[box.ownerCell(indices[i])];
-                }
-                UOPstream toProc(proci, replies);
-                toProc << answer;
-            }
+            UIPstream fromProc(proci, buffers);
+            UOPstream toProc(proci, replies);
+            toProc << UIndirectList<FixedList<scalar, 12>>
+            (
+                local_, labelList(fromProc)
+            );
         }
-        replies.finishedSends();
+    }
+    replies.finishedSends();
 
-        forAll(requested, proci)
+    forAll(requested, proci)
+    {
+        if (proci != Pstream::myProcNo())
         {
-            if (proci != Pstream::myProcNo())
+            UIPstream fromProc(proci, replies);
+            const List<FixedList<scalar, 12>> answer(fromProc);
+            forAll(answer, i)
             {
-                UIPstream fromProc(proci, replies);
-                const List<FixedList<scalar, 12>> answer(fromProc);
-                forAll(answer, i)
-                {
-                    remote_.insert(requested[proci][i], answer[i]);
-                }
+                remote_.insert(requested[proci][i], answer[i]);
             }
         }
     }
@@ -158,7 +165,6 @@ fiberCore::localFlow Foam::samplingModels::latticeSampling::sample
     const fiberParticle& p
 ) const
 {
-    const shearBox& box = cloud_.box();
     FixedList<scalar, 12> sum(Zero);
     for
     (
@@ -166,7 +172,7 @@ fiberCore::localFlow Foam::samplingModels::latticeSampling::sample
       : kernel_.weights(toEigen(p.position()))
     )
     {
-        const FixedList<scalar, 12>& v = values(box.index(w.ijk));
+        const FixedList<scalar, 12>& v = values(w.ijk);
         forAll(sum, c)
         {
             sum[c] += w.weight*v[c];

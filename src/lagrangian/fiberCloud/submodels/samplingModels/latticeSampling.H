@@ -62,14 +62,15 @@ class latticeSampling
         label timeIndex_;
 
         //- The same for the stencil cells of other processors, by lattice
-        //  index
+        //  index, fetched as this time step's sub-steps ask for them
         HashTable<FixedList<scalar, 12>, label, Hash<label>> remote_;
 
 
     // Private Member Functions
 
         //- Values of a lattice cell: local or fetched
-        const FixedList<scalar, 12>& values(const label index) const;
+        const FixedList<scalar, 12>& values(const std::array<int, 3>& ijk)
+            const;
 
 
 public:
