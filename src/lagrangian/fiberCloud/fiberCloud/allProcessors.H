@@ -10,7 +10,8 @@ Function
 
 Description
     Every processor's list, on every processor, in processor order: the
-    exchanged fiber records, held pole pairs and fiber ids.
+    fiber records of a magnetic sum without a cut-off (or with
+    checkCutoff's direct sum), where every fiber is a partner.
 
 \*---------------------------------------------------------------------------*/
 

@@ -644,63 +644,17 @@ void Foam::fiberCloud::orderByCell()
 }
 
 
-void Foam::fiberCloud::selectSubStepping(const scalar dt)
+Foam::label Foam::fiberCloud::selectSubStepping(const scalar dt)
 {
-    DynamicList<label> mine;
-    for (const fiberParticle& p : *this)
+    label n = 0;
+    for (fiberParticle& p : *this)
     {
         const scalar limit =
             min(contact_->stepLimit(p), magnetic_->stepLimit(p));
-        if (subStepFraction_*limit < dt*(1 - 1e-9))
-        {
-            mine.append(p.id());
-        }
+        p.subStepping() = subStepFraction_*limit < dt*(1 - 1e-9);
+        n += p.subStepping();
     }
-    subStepping_.clear();
-    subStepping_.insert(mine);
-}
-
-
-Foam::labelHashSet Foam::fiberCloud::fiberIds() const
-{
-    labelHashSet ids(2*size());
-    for (const fiberParticle& p : *this)
-    {
-        ids.insert(p.id());
-    }
-    return ids;
-}
-
-
-void Foam::fiberCloud::handOverSubStepping(const labelHashSet& before)
-{
-    // Each fiber that left says whether it sub-steps (1) or not (0)
-    const labelHashSet here(fiberIds());
-    DynamicList<labelPair> departed;
-    for (const label id : before)
-    {
-        if (!here.found(id))
-        {
-            departed.append(labelPair(id, subStepping_.found(id)));
-            subStepping_.erase(id);
-        }
-    }
-    labelHashSet arrived(here);
-    arrived.erase(before);
-    for (const labelPair& fiber : halo_.handOver(List<labelPair>(departed)))
-    {
-        if (arrived.erase(fiber.first()) && fiber.second())
-        {
-            subStepping_.insert(fiber.first());
-        }
-    }
-    if (arrived.size())
-    {
-        FatalErrorInFunction
-            << "fibers " << arrived.sortedToc() << " crossed from a processor"
-            << " more than a cell away within a sub-step: lower deltaT"
-            << exit(FatalError);
-    }
+    return n;
 }
 
 
@@ -1014,16 +968,21 @@ void Foam::fiberCloud::evolve()
     scalar dtSub = dt, smallest = dt, done = 0;
     const char* limitedBy = "";
     scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
-    // The fibers that take the sub-steps after the first (null: all)
-    const labelHashSet* only = nullptr;
+    // Whether only the fibers that need them take the sub-steps after the
+    // first (their particles' subStepping()), and how many here
+    bool selective = false;
+    label nSubStepping = 0;
     while (left > 0)
     {
         times_.time
         (
             cloudTimes::magnetic,
-            [&]{ magnetic_->update(subSteps == 0, only); }
+            [&]{ magnetic_->update(subSteps == 0, selective); }
         );
-        times_.time(cloudTimes::contacts, [&]{ contact_->update(only); });
+        times_.time
+        (
+            cloudTimes::contacts, [&]{ contact_->update(selective); }
+        );
         // Each limit, what sets it, and the settings that would relax it
         struct stepLimit
         {
@@ -1087,8 +1046,8 @@ void Foam::fiberCloud::evolve()
          && subStepFibers_ == subStepSelection::needing
         )
         {
-            selectSubStepping(dt);
-            only = &subStepping_;
+            nSubStepping = selectSubStepping(dt);
+            selective = true;
         }
         times_.time(cloudTimes::fiberSolves, [&]
         {
@@ -1097,7 +1056,7 @@ void Foam::fiberCloud::evolve()
             {
                 // A free fiber solves once for the fluid step and moves on
                 // at those velocities through the sub-steps
-                const bool free = only && !only->found(p.id());
+                const bool free = selective && !p.subStepping();
                 if (free && subSteps)
                 {
                     p.axis() = toFoam
@@ -1143,14 +1102,8 @@ void Foam::fiberCloud::evolve()
         });
         times_.time(cloudTimes::tracking, [&]
         {
-            const bool handOver = only && Pstream::parRun();
-            const labelHashSet before(handOver ? fiberIds() : labelHashSet());
             fiberParticle::trackingData td(*this);
             Cloud<fiberParticle>::move(*this, td, dtSub);
-            if (handOver)
-            {
-                handOverSubStepping(before);
-            }
         });
         done += dtSub;
         ++subSteps;
@@ -1177,14 +1130,14 @@ void Foam::fiberCloud::evolve()
     {
         Info<< "fiberCloud: " << subSteps << " sub-steps, down to " << smallest
             << " s, for the " << limitedBy;
-        if (only)
+        if (selective)
         {
-            Info<< ", taken by " << returnReduce(only->size(), sumOp<label>())
+            Info<< ", taken by " << returnReduce(nSubStepping, sumOp<label>())
                 << " of " << nFibers() << " fibers";
             if (Pstream::parRun())
             {
                 Info<< " (at most "
-                    << returnReduce(only->size(), maxOp<label>())
+                    << returnReduce(nSubStepping, maxOp<label>())
                     << " on a processor)";
             }
         }

@@ -137,10 +137,8 @@ private:
         //- The sub-step as a fraction of the tightest step limit
         scalar subStepFraction_;
 
-        //- Which fibers take the sub-steps, and this step's (by id, of
-        //  this processor) where not all
+        //- Which fibers take the sub-steps
         subStepSelection subStepFibers_;
-        labelHashSet subStepping_;
 
         //- The walls' velocities (bottom, top) and their shear rate
         FixedList<vector, 2> wallVelocities_;
@@ -236,16 +234,9 @@ private:
         //  together in memory for the sampling and the pair updates
         void orderByCell();
 
-        //- Collect in subStepping_ the fibers whose own step limits, at
-        //  the sub-step fraction, are below the fluid step dt
-        void selectSubStepping(const scalar dt);
-
-        //- The ids of this processor's fibers
-        labelHashSet fiberIds() const;
-
-        //- Keep subStepping_ with the fibers that crossed processors in a
-        //  sub-step's tracking, from the ids here before it
-        void handOverSubStepping(const labelHashSet& before);
+        //- Mark as subStepping the fibers whose own step limits, at the
+        //  sub-step fraction, are below the fluid step dt; how many here
+        label selectSubStepping(const scalar dt);
 
 
 public:

@@ -9,10 +9,10 @@ Class
     Foam::fiberRecord
 
 Description
-    A fiber's state as processors exchange it (contact halos, the magnetic
-    sum over all fibers, the history): id, centre, axis, velocity, angular
-    velocity, length and diameter, streamed in that order, with its views
-    as fiberCore's bodies (allProcessors() gathers them).
+    A fiber's state as processors exchange it (the contact and magnetic
+    halos of processorHalo, the history): id, centre, axis, velocity,
+    angular velocity, length and diameter, streamed in that order, with
+    its views as fiberCore's bodies.
 
 SourceFiles
     fiberRecord.C

@@ -69,6 +69,10 @@ class fiberParticle
         //- Global fiber index (input order), kept through transfers
         label id_;
 
+        //- Whether it takes this fluid step's sub-steps (with the fibers
+        //  that need them; not written, carried through transfers)
+        bool subStepping_;
+
 
 public:
 
@@ -145,6 +149,8 @@ public:
             inline scalar length() const;
             inline scalar diameter() const;
             inline label id() const;
+            inline bool subStepping() const;
+            inline bool& subStepping();
 
 
         // Tracking

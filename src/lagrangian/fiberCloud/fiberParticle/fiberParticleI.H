@@ -26,7 +26,8 @@ inline Foam::fiberParticle::fiberParticle
     omega_(Zero),
     length_(length),
     diameter_(diameter),
-    id_(id)
+    id_(id),
+    subStepping_(false)
 {}
 
 
@@ -83,6 +84,18 @@ inline Foam::scalar Foam::fiberParticle::diameter() const
 inline Foam::label Foam::fiberParticle::id() const
 {
     return id_;
+}
+
+
+inline bool Foam::fiberParticle::subStepping() const
+{
+    return subStepping_;
+}
+
+
+inline bool& Foam::fiberParticle::subStepping()
+{
+    return subStepping_;
 }
 
 

@@ -28,13 +28,15 @@ Foam::fiberParticle::fiberParticle
     bool newFormat
 )
 :
-    particle(mesh, is, readFields, newFormat)
+    particle(mesh, is, readFields, newFormat),
+    subStepping_(false)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
-            is  >> axis_ >> U_ >> omega_ >> length_ >> diameter_ >> id_;
+            is  >> axis_ >> U_ >> omega_ >> length_ >> diameter_ >> id_
+                >> subStepping_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -167,7 +169,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const fiberParticle& p)
             << token::SPACE << p.omega_
             << token::SPACE << p.length_
             << token::SPACE << p.diameter_
-            << token::SPACE << p.id_;
+            << token::SPACE << p.id_
+            << token::SPACE << p.subStepping_;
     }
     else
     {

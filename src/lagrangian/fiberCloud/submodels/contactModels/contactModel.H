@@ -105,10 +105,10 @@ public:
         //- The largest cloud time step the contact stiffness allows
         virtual scalar maxDeltaT() const = 0;
 
-        //- Collect the neighbours' old states for this (sub)step; only:
-        //  the fibers whose contacts are needed (every fiber's are the
-        //  neighbours'), null: all
-        virtual void update(const labelHashSet* only) = 0;
+        //- Collect the neighbours' old states for this (sub)step, for the
+        //  contacts of all fibers or (subSteppingOnly) of those whose
+        //  particles are subStepping() (every fiber is a neighbour)
+        virtual void update(bool subSteppingOnly) = 0;
 
         //- A fiber's own step limit at the last update that included it:
         //  its contacts', and a lone contact's where one may form within

@@ -60,7 +60,7 @@ public:
             return GREAT;
         }
 
-        virtual void update(const labelHashSet*)
+        virtual void update(bool)
         {}
 
         virtual scalar stepLimit(const fiberParticle&) const

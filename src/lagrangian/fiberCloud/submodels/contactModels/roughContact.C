@@ -180,15 +180,17 @@ void Foam::contactModels::roughContact::setForceScale()
 }
 
 
-void Foam::contactModels::roughContact::update(const labelHashSet* only)
+void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
 {
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     setForceScale();
 
     List<fiberRecord> mine(cloud_.size());
+    boolList wanted(cloud_.size());
     label i = 0;
     for (const fiberParticle& p : cloud_)
     {
+        wanted[i] = !subSteppingOnly || p.subStepping();
         mine[i++] = fiberRecord(p);
     }
     const label nLocal = mine.size();
@@ -257,13 +259,13 @@ void Foam::contactModels::roughContact::update(const labelHashSet* only)
     (
         shape_, cloud_.fluidViscosity(), stiffness(), cloud_.particleInertia()
     );
-    if (!only)
+    if (!subSteppingOnly)
     {
         fiberLimits_.clear();
     }
     for (label k = 0; k < nLocal; ++k)
     {
-        if (only && !only->found(ids_[k]))
+        if (!wanted[k])
         {
             continue;
         }

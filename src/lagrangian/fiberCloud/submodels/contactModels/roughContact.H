@@ -161,7 +161,7 @@ public:
 
         virtual scalar maxDeltaT() const;
 
-        virtual void update(const labelHashSet* only);
+        virtual void update(bool subSteppingOnly);
 
         virtual scalar stepLimit(const fiberParticle& p) const;
 

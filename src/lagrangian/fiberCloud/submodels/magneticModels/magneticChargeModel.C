@@ -327,14 +327,21 @@ Foam::magneticModels::magneticChargeModel::partnersOf
 void Foam::magneticModels::magneticChargeModel::update
 (
     const bool fluidStep,
-    const labelHashSet* only
+    const bool subSteppingOnly
 )
 {
     List<fiberRecord> records(cloud_.size());
+    // The local fibers whose actions are needed
+    DynamicList<fiberCore::magneticFiber> mine(records.size());
     label i = 0;
     for (const fiberParticle& p : cloud_)
     {
-        records[i++] = fiberRecord(p);
+        records[i] = fiberRecord(p);
+        if (!subSteppingOnly || p.subStepping())
+        {
+            mine.append(records[i].magnetic());
+        }
+        ++i;
     }
     // The pairs summed at this sub-step: within the cut-off, or nearer
     // than nearRadius with the rest held; the whole sum, where needed
@@ -350,15 +357,6 @@ void Foam::magneticModels::magneticChargeModel::update
     for (const fiberRecord& r : partners)
     {
         fibers.push_back(r.magnetic());
-    }
-    // The local fibers whose actions are needed
-    DynamicList<fiberCore::magneticFiber> mine(records.size());
-    for (const fiberRecord& r : records)
-    {
-        if (!only || only->found(r.id))
-        {
-            mine.append(r.magnetic());
-        }
     }
 
     if (fluidStep)
@@ -380,7 +378,7 @@ void Foam::magneticModels::magneticChargeModel::update
         handOverHeld(records, mine);
     }
 
-    if (!only)
+    if (!subSteppingOnly)
     {
         forces_.clear();
     }

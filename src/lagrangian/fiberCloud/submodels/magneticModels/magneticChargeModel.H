@@ -26,6 +26,12 @@ Description
     fluid step, so their stiffest must allow it (else the run stops and
     names nearRadius). nearRadius 0 sums every pair at every sub-step.
 
+    In parallel a processor sums its fibers' pairs with its own and with
+    the halo (processorHalo) of the other processors' fibers whose centres
+    or wall images lie within the cut-off of its mesh (within nearRadius
+    at the sub-steps that hold the rest); without a cut-off, or with
+    checkCutoff's direct sum, it gathers every fiber.
+
     \verbatim
         magnetic
         {
@@ -215,7 +221,7 @@ public:
 
         virtual scalar largestFieldTorque() const;
 
-        virtual void update(bool fluidStep, const labelHashSet* only);
+        virtual void update(bool fluidStep, bool subSteppingOnly);
 
         virtual scalar stepLimit(const fiberParticle& p) const;
 

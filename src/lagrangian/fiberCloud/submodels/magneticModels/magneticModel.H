@@ -110,9 +110,9 @@ public:
 
         //- Gather the sources at a sub-step; fluidStep: the first of a
         //  fluid step, where the pairs held over the step are refreshed;
-        //  only: the fibers whose actions are needed (every fiber is a
-        //  source), null: all
-        virtual void update(bool fluidStep, const labelHashSet* only) = 0;
+        //  the actions on all fibers or (subSteppingOnly) on those whose
+        //  particles are subStepping() (every fiber is a source)
+        virtual void update(bool fluidStep, bool subSteppingOnly) = 0;
 
         //- A fiber's own step limit at the last update that included it:
         //  of its stiffest pole pair summed at each sub-step, and of the

@@ -74,7 +74,7 @@ public:
             return 0;
         }
 
-        virtual void update(bool, const labelHashSet*)
+        virtual void update(bool, bool)
         {}
 
         virtual scalar stepLimit(const fiberParticle&) const
