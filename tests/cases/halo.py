@@ -7,9 +7,10 @@ sixteenth of the box side) with contacts and magnetic charges cut off at
 1.2 l, with wall images, the far pairs held over the sub-steps and only
 the needing fibers sub-stepping. Decomposed (2 1 1), (2 1 2) and (2 2 2),
 one-way coupled: every fiber's history equals serial to 1e-10 relative,
-fibers cross processors, the bytes a processor receives per step fall
-with the process count, and its halos hold less than half of the other
-processors' fibers (gathering every fiber would hold all).
+fibers cross processors, the bytes a processor receives per step and the
+share of the other processors' fibers its halos hold fall with the
+process count, and that share is below a half (gathering every fiber
+would hold all).
 """
 
 import os
@@ -85,7 +86,7 @@ def main():
     serial, _ = run_case(1)
     n_fibers = int(np.sum(serial["t"] == serial["t"][0]))
     failures = 0
-    received = {}
+    received, shares = {}, {}
     for n_procs in DECOMPOSITIONS:
         history, halos = run_case(n_procs)
         same_rows = (history["t"].size == serial["t"].size and np.all(
@@ -100,6 +101,7 @@ def main():
         crossed = crossed_processors(history, n_fibers)
         received[n_procs] = np.mean([b for b, _ in halos]) if halos else 0
         share = max((s for _, s in halos), default=1)
+        shares[n_procs] = share
         ok = same_rows and worst <= TOLERANCE and crossed and share < 0.5
         failures += not ok
         print(f"{n_procs} processors {DECOMPOSITIONS[n_procs]}: max relative "
@@ -109,11 +111,14 @@ def main():
               f"step, the halos at most {share:.3f} of the other "
               f"processors' fibers (tolerance 0.5): "
               f"{'PASS' if ok else 'FAIL'}")
-    counts = list(received.values())
-    falling = all(b < a for a, b in zip(counts, counts[1:]))
+    counts, held = list(received.values()), list(shares.values())
+    falling = all(b < a for a, b in zip(counts, counts[1:])) and all(
+        b < a for a, b in zip(held, held[1:]))
     failures += not falling
-    print(f"bytes received per processor fall with the process count "
-          f"({', '.join(f'{b:.4g}' for b in counts)}): "
+    bytes_list = ", ".join(f"{b:.4g}" for b in counts)
+    share_list = ", ".join(f"{s:.3f}" for s in held)
+    print(f"bytes received per processor ({bytes_list}) and the halos' "
+          f"share ({share_list}) fall with the process count: "
           f"{'PASS' if falling else 'FAIL'}")
     print(f"{1 + len(DECOMPOSITIONS) - failures} passed, {failures} failed")
     return 1 if failures else 0
