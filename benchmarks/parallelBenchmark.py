@@ -10,9 +10,10 @@ round by round: the wall-clock time per step (mean over the steps after
 the first; median over the rounds) and the speed-up. Then 4 and 8
 processes, (2 1 2) and (2 2 2): on this 2-core machine they are
 oversubscribed, so only what each processor receives counts there: the
-bytes per processor and step (the halos and hand-overs, from the log's
-"halo:" line) and the share of the other processors' fibers its halos
-held (gathering every fiber would hold all of them).
+bytes per processor and step (halos, hand-overs, deposits, samples and
+reactions: the log's "exchanges:" line) and the share of the other
+processors' fibers its halos held (gathering every fiber would hold all
+of them).
 
 A benchmark, not a test: it prints figures and passes no verdict
 (tests/cases/halo.py checks the trajectories against serial).
@@ -40,7 +41,7 @@ def exchanged(name):
     """Mean bytes received per processor and step, and the largest share
     of the other processors' fibers the halos held."""
     with open(os.path.join(case_dir(name), "log.fiberFoam")) as f:
-        halos = re.findall(r"halo: (\S+) bytes received per processor .*"
+        halos = re.findall(r"exchanges: (\S+) bytes received per processor .*"
                            r" held (\S+) of", f.read())
     if not halos:
         return None, None

@@ -12,6 +12,8 @@ License
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -276,7 +278,8 @@ fiberCore::periodicPoleSum::periodicPoleSum
     settings_(settings),
     origin_(origin),
     L_(L),
-    binSize_(0)
+    binSize_(0),
+    me_(0)
 {}
 
 
@@ -287,7 +290,28 @@ void fiberCore::periodicPoleSum::setFibers
     const std::vector<magneticFiber>& fibers
 )
 {
+    setFibers(fibers, {}, 0);
+}
+
+
+void fiberCore::periodicPoleSum::setFibers
+(
+    const std::vector<magneticFiber>& fibers,
+    const std::vector<int>& processors,
+    const int me
+)
+{
+    if (!processors.empty() && processors.size() != fibers.size())
+    {
+        throw std::invalid_argument
+        (
+            "periodicPoleSum: " + std::to_string(processors.size())
+          + " processors for " + std::to_string(fibers.size()) + " fibers"
+        );
+    }
     fibers_ = fibers;
+    processor_ = processors;
+    me_ = me;
     const double cutoff = settings_.cutoff;
     if (cutoff > 0 && cutoff < 0.5*std::min(L_(0), L_(1)))
     {
@@ -325,6 +349,10 @@ void fiberCore::periodicPoleSum::setFibers
         for (std::size_t j = 0; j < order.size(); ++j)
         {
             fibers_[j] = fibers[order[j]];
+            if (!processors.empty())
+            {
+                processor_[j] = processors[order[j]];
+            }
             ++binStart_[bin[order[j]] + 1];
         }
         for (std::size_t b = 0; b < bins_->size(); ++b)
@@ -443,10 +471,34 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
     const pairRange& range
 ) const
 {
+    std::vector<poleReaction> reactions;
+    return pairsOnce(ids, range, false, reactions);
+}
+
+
+std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
+(
+    const std::vector<int>& ids,
+    const pairRange& range,
+    std::vector<poleReaction>& reactions
+) const
+{
+    return pairsOnce(ids, range, shared(), reactions);
+}
+
+
+std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
+(
+    const std::vector<int>& ids,
+    const pairRange& range,
+    const bool shared,
+    std::vector<poleReaction>& reactions
+) const
+{
     std::vector<poleAction> actions;
     const bool binned =
         bins_ && range.outer > 0 && range.outer <= settings_.cutoff;
-    if (!binned || 2*ids.size() < fibers_.size())
+    if (!binned || (!shared && 2*ids.size() < fibers_.size()))
     {
         for (const int id : ids)
         {
@@ -456,14 +508,37 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
     }
 
     // Each pair once, from its fiber first in the order of the bins, where
-    // either is wanted
+    // either is wanted; a pair across processors where its ids' parity
+    // gives it to this one (the lower processor for an even sum)
     const std::size_t N = fibers_.size();
     std::vector<char> wanted(N, 0);
     for (const int id : ids)
     {
         wanted[indexOf_.at(id)] = 1;
     }
+    for (std::size_t j = 0; shared && j < N; ++j)
+    {
+        if (bool(wanted[j]) != (processor_[j] == me_))
+        {
+            throw std::invalid_argument
+            (
+                "periodicPoleSum: the pairs across processors are shared"
+                " only for the actions on all of this processor's fibers"
+            );
+        }
+    }
+    const auto evaluatedHere = [&](const std::size_t i, const std::size_t j)
+    {
+        if (!shared || wanted[i] == wanted[j])
+        {
+            return bool(wanted[i] || wanted[j]);
+        }
+        const int other = wanted[i] ? processor_[j] : processor_[i];
+        const bool even = (fibers_[i].id + fibers_[j].id) % 2 == 0;
+        return even == (me_ < other);
+    };
     std::vector<poleAction> all(N, poleAction::zero());
+    std::vector<char> reacted(N, 0);
     for (std::size_t i = 0; i < N; ++i)
     {
         const magneticFiber& f = fibers_[i];
@@ -485,7 +560,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
                     ++j
                 )
                 {
-                    if (wanted[i] || wanted[j])
+                    if (evaluatedHere(i, j))
                     {
                         // The evaluations go to the fiber asked for
                         const long before = all[i].evaluations;
@@ -499,6 +574,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
                             all[j].evaluations += all[i].evaluations - before;
                             all[i].evaluations = before;
                         }
+                        reacted[wanted[i] ? j : i] = 1;
                     }
                 }
             }
@@ -520,6 +596,15 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::actionsOn
         );
         all[i].stress += coupleStress(all[i].torque);
         actions.push_back(all[i]);
+    }
+    for (std::size_t j = 0; shared && j < N; ++j)
+    {
+        if (!wanted[j] && reacted[j])
+        {
+            // The couple stress is linear in the torque: each part its own
+            all[j].stress += coupleStress(all[j].torque);
+            reactions.push_back({fibers_[j].id, processor_[j], all[j]});
+        }
     }
     return actions;
 }

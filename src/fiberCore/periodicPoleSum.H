@@ -24,7 +24,8 @@ Description
     the actions on many fibers (actionsOn) take each pair once: the
     reaction of one fiber's charges and images on the other's poles
     follows from the same evaluations (a translated image's force
-    reversed, a mirrored image's reversed and reflected in z).
+    reversed, a mirrored image's reversed and reflected in z), also
+    across processors that each hold some of the fibers.
 
     The action on a fiber: force, torque about its centre, its share of
     the particle stress (a pair's virial over half the centres'
@@ -112,6 +113,15 @@ struct poleAction
 };
 
 
+//- The action of the pairs evaluated on one processor on another's fiber
+struct poleReaction
+{
+    int id;
+    int processor;
+    poleAction action;
+};
+
+
 class periodicPoleSum
 {
     //- A fiber's charges, relative to its centre, by pole and kind: the
@@ -190,6 +200,11 @@ class periodicPoleSum
 
         //- The bins' smallest size asked for when they were made
         double binSize_;
+
+        //- Where the fibers are spread over processors: each one's (in
+        //  the order of fibers_; empty: not spread), and this one
+        std::vector<int> processor_;
+        int me_;
 
         //- Room for a fiber's wall images, kept between fibers
         mutable std::vector<magneticPole> images_;
@@ -280,6 +295,16 @@ class periodicPoleSum
         ) const;
 
 
+        //- actionsOn, the pairs of processors' fibers shared or not
+        std::vector<poleAction> pairsOnce
+        (
+            const std::vector<int>& ids,
+            const pairRange& range,
+            const bool shared,
+            std::vector<poleReaction>& reactions
+        ) const;
+
+
 public:
 
     // Constructors
@@ -296,6 +321,17 @@ public:
 
         //- Every fiber of the box, for the sums that follow
         void setFibers(const std::vector<magneticFiber>& fibers);
+
+        //- This processor's fibers and the others' near them, with each
+        //  one's processor (in the same order) and this one's: the pairs
+        //  of two processors' fibers are shared between the two
+        //  (actionsOn)
+        void setFibers
+        (
+            const std::vector<magneticFiber>& fibers,
+            const std::vector<int>& processors,
+            const int me
+        );
 
         //- The action on fiber f (one of them, by id) of the others and
         //  of the images whose centres lie in range: within the cut-off,
@@ -316,6 +352,24 @@ public:
             const std::vector<int>& ids,
             const pairRange& range
         ) const;
+
+        //- Where the fibers are spread over processors, ids all of this
+        //  one's: each pair once over all processors. A pair of this
+        //  processor's fiber and another's is evaluated on the one the
+        //  parity of their ids chooses, which keeps the other fiber's
+        //  action as a reaction (added to reactions, for its processor);
+        //  the actions returned lack the pairs evaluated on the others,
+        //  whose reactions they send. Fiber by fiber where the cell list
+        //  does not serve the range.
+        std::vector<poleAction> actionsOn
+        (
+            const std::vector<int>& ids,
+            const pairRange& range,
+            std::vector<poleReaction>& reactions
+        ) const;
+
+        //- Whether the fibers are spread over processors (setFibers)
+        bool shared() const { return !processor_.empty(); }
 };
 
 

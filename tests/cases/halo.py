@@ -6,7 +6,9 @@ A sheared box at volume fraction 0.5 % (about 2600 fibers, l/D 10, l a
 sixteenth of the box side) with contacts and magnetic charges cut off at
 1.2 l, with wall images, the far pairs held over the sub-steps and only
 the needing fibers sub-stepping. Decomposed (2 1 1), (2 1 2) and (2 2 2),
-one-way coupled: every fiber's history equals serial to 1e-10 relative,
+one-way coupled: every fiber's history equals serial to 1e-10 relative
+(also at ten times the shear on (8 1 1), where pairs that may touch
+within the step lie beyond the contact range),
 fibers cross processors, the bytes a processor receives per step and the
 share of the other processors' fibers its halos hold fall with the
 process count, and that share is below a half (gathering every fiber
@@ -37,10 +39,13 @@ MAGNETIC = ("{ type magneticCharges; H0 1000; direction (0 0 1); "
             f"nearRadius {0.8 * LENGTH}; }}")
 CONTACT = ("{ type roughContact; roughness 1.25e-7; friction 0.3; "
            "frictionLaw coulomb; lubrication reynolds; outerGap 5e-7; }")
-def run_case(n_procs):
-    name = f"halo_{n_procs}" if n_procs > 1 else "halo_serial"
+def run_case(n_procs, layout=None, uwall=1e-2, steps=10):
+    """The scene on n_procs processors (decomposed as layout) for the
+    given steps: its fibers' histories and the log's exchange figures."""
+    name = (f"halo{'Fast' if uwall > 1e-2 else ''}_"
+            f"{n_procs if n_procs > 1 else 'serial'}")
     entries = [("caseParameters", n, SIDE) for n in ("Lx", "Ly", "Lz")]
-    entries += [("caseParameters", "Uwall", 1e-2),
+    entries += [("caseParameters", "Uwall", uwall),
                 (PROPERTIES, "fibers/length", LENGTH),
                 (PROPERTIES, "fibers/diameter", LENGTH / 10),
                 (PROPERTIES, "initialFibers",
@@ -50,13 +55,13 @@ def run_case(n_procs):
                 (PROPERTIES, "bodyForce/type", "none"),
                 (PROPERTIES, "particleInertia", "false"),
                 ("controlDict", "deltaT", 4e-4),
-                ("controlDict", "endTime", 4e-3),
-                ("controlDict", "writeInterval", 4e-3),
+                ("controlDict", "endTime", steps * 4e-4),
+                ("controlDict", "writeInterval", steps * 4e-4),
                 ("fvSolution", "solvers/p/tolerance", 1e-12)]
     if n_procs > 1:
         entries += [("decomposeParDict", "numberOfSubdomains", n_procs),
                     ("decomposeParDict", "coeffs/n",
-                     DECOMPOSITIONS[n_procs])]
+                     layout or DECOMPOSITIONS[n_procs])]
     case = make_case(os.path.join(HERE, "fiberBox"),
                      os.path.join(HERE, "runs", name), entries)
     set_linear_couette(case)
@@ -67,7 +72,7 @@ def run_case(n_procs):
     with open(os.path.join(case, "log.fiberFoam")) as f:
         log = f.read()
     halos = [(float(b), float(s)) for b, s in re.findall(
-        r"halo: (\S+) bytes received per processor .* held (\S+) of", log)]
+        r"exchanges: (\S+) bytes received per processor .* held (\S+) of", log)]
     return read_history(os.path.join(
         case, "postProcessing/fiberCloud/0/fiberHistory.dat")), halos
 
@@ -82,6 +87,30 @@ def crossed_processors(history, n_fibers):
     return crossed
 
 
+def difference(history, serial):
+    """Largest relative difference of the histories, by quantity."""
+    if history["t"].size != serial["t"].size or np.any(
+            history["fiberId"] != serial["fiberId"]):
+        return np.inf
+    return max(np.abs(history[c] - serial[c]).max() / np.abs(serial[c]).max()
+               for c in ("x", "y", "z", "axis_x", "axis_y", "axis_z",
+                         "U_x", "U_y", "U_z", "omega_x", "omega_y",
+                         "omega_z"))
+
+
+def fast_shear():
+    """Ten times the shear on eight slabs: pairs that may touch within the
+    step lie beyond the contact range, and must still be found."""
+    serial, _ = run_case(1, uwall=0.1, steps=3)
+    history, _ = run_case(8, "(8 1 1)", uwall=0.1, steps=3)
+    worst = difference(history, serial)
+    ok = worst <= TOLERANCE
+    print(f"ten times the shear, 8 processors (8 1 1): max relative "
+          f"difference from serial {worst:.2e} (tolerance {TOLERANCE:g}): "
+          f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
     serial, _ = run_case(1)
     n_fibers = int(np.sum(serial["t"] == serial["t"][0]))
@@ -89,15 +118,8 @@ def main():
     received, shares = {}, {}
     for n_procs in DECOMPOSITIONS:
         history, halos = run_case(n_procs)
-        same_rows = (history["t"].size == serial["t"].size and np.all(
-            history["fiberId"] == serial["fiberId"]))
-        worst = np.inf
-        if same_rows:
-            worst = max(
-                np.abs(history[c] - serial[c]).max()
-                / np.abs(serial[c]).max()
-                for c in ("x", "y", "z", "axis_x", "axis_y", "axis_z",
-                          "U_x", "U_y", "U_z"))
+        worst = difference(history, serial)
+        same_rows = np.isfinite(worst)
         crossed = crossed_processors(history, n_fibers)
         received[n_procs] = np.mean([b for b, _ in halos]) if halos else 0
         share = max((s for _, s in halos), default=1)
@@ -120,7 +142,8 @@ def main():
     print(f"bytes received per processor ({bytes_list}) and the halos' "
           f"share ({share_list}) fall with the process count: "
           f"{'PASS' if falling else 'FAIL'}")
-    print(f"{1 + len(DECOMPOSITIONS) - failures} passed, {failures} failed")
+    failures += not fast_shear()
+    print(f"{2 + len(DECOMPOSITIONS) - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

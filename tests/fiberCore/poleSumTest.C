@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 using Eigen::Vector3d;
@@ -334,6 +335,20 @@ TEST(periodicPoleSum, nearAndHeldPairsAddUpToTheWholeSum)
     }
 }
 
+// The same action to 1e-12: force, torque, stress, wall forces, stiffness
+void expectSameAction(const poleAction& a, const poleAction& b)
+{
+    const double F = a.force.norm(), T = a.torque.norm();
+    EXPECT_LE((a.force - b.force).norm(), 1e-12*F);
+    EXPECT_LE((a.torque - b.torque).norm(), 1e-12*T);
+    EXPECT_LE((a.stress - b.stress).norm(), 1e-12*F*l);
+    for (int w = 0; w < 2; ++w)
+    {
+        EXPECT_LE((a.wallForces[w] - b.wallForces[w]).norm(), 1e-12*F);
+    }
+    EXPECT_NEAR(a.stiffness, b.stiffness, 1e-12*a.stiffness);
+}
+
 TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
 {
     // One evaluation per pair gives both fibers' actions: the reaction of
@@ -365,19 +380,7 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
                 {
                     const poleAction a(sum.actionOn(fibers[ids[k]], range));
                     const poleAction& b = once[k];
-                    const double F = a.force.norm(), T = a.torque.norm();
-                    EXPECT_LE((a.force - b.force).norm(), 1e-12*F);
-                    EXPECT_LE((a.torque - b.torque).norm(), 1e-12*T);
-                    EXPECT_LE((a.stress - b.stress).norm(), 1e-12*F*l);
-                    for (int w = 0; w < 2; ++w)
-                    {
-                        EXPECT_LE
-                        (
-                            (a.wallForces[w] - b.wallForces[w]).norm(),
-                            1e-12*F
-                        );
-                    }
-                    EXPECT_NEAR(a.stiffness, b.stiffness, 1e-12*a.stiffness);
+                    expectSameAction(a, b);
                     evaluations += b.evaluations;
                     fiberByFiber += a.evaluations;
                 }
@@ -388,6 +391,80 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
                 }
             }
         }
+    }
+}
+
+TEST(periodicPoleSum, pairsAcrossProcessorsAreEvaluatedOnce)
+{
+    // Fibers spread over three processors (thirds in x), each holding
+    // every fiber: a processor's actions plus the reactions the others
+    // send it give the whole sum, each pair evaluated once over all
+    const Vector3d L(1e-3, 1e-3, 1e-3);
+    const std::vector<magneticFiber> fibers = randomFibers(60, L, 7, false);
+    std::vector<int> processors;
+    for (const magneticFiber& f : fibers)
+    {
+        processors.push_back(std::min(int(3*f.centre(0)/L(0)), 2));
+    }
+    const poleSumSettings s(settings(0, true, 1, 3e-4));
+    for (const pairRange range : {pairRange{0, 3e-4}, {1.5e-4, 3e-4}})
+    {
+        periodicPoleSum whole(s, Vector3d::Zero(), L);
+        whole.setFibers(fibers);
+        std::vector<int> all;
+        for (const magneticFiber& f : fibers)
+        {
+            all.push_back(f.id);
+        }
+        const std::vector<poleAction> expected(whole.actionsOn(all, range));
+
+        std::vector<poleAction> shared(fibers.size(), poleAction::zero());
+        long evaluations = 0, reactions = 0;
+        for (int me = 0; me < 3; ++me)
+        {
+            periodicPoleSum part(s, Vector3d::Zero(), L);
+            part.setFibers(fibers, processors, me);
+            std::vector<int> mine;
+            for (const magneticFiber& f : fibers)
+            {
+                if (processors[f.id] == me)
+                {
+                    mine.push_back(f.id);
+                }
+            }
+            std::vector<poleReaction> sent;
+            const std::vector<poleAction> own
+            (
+                part.actionsOn(mine, range, sent)
+            );
+            for (std::size_t k = 0; k < mine.size(); ++k)
+            {
+                shared[mine[k]] += own[k];
+                evaluations += own[k].evaluations;
+            }
+            for (const poleReaction& r : sent)
+            {
+                EXPECT_NE(r.processor, me);
+                EXPECT_EQ(r.processor, processors[r.id]);
+                EXPECT_EQ(r.action.evaluations, 0);
+                shared[r.id] += r.action;
+                ++reactions;
+            }
+            // Only for all of this processor's fibers
+            mine.pop_back();
+            EXPECT_THROW
+            (
+                part.actionsOn(mine, range, sent), std::invalid_argument
+            );
+        }
+        EXPECT_GT(reactions, 0);
+        long serial = 0;
+        for (std::size_t k = 0; k < fibers.size(); ++k)
+        {
+            expectSameAction(expected[k], shared[k]);
+            serial += expected[k].evaluations;
+        }
+        EXPECT_EQ(evaluations, serial);
     }
 }
 

@@ -1171,15 +1171,7 @@ void Foam::fiberCloud::evolve()
     Info<< "fiberCloud: " << N << " fibers, mean |U| "
         << sumSpeed/max(N, 1) << ", max |omega| " << maxSpin << ", took "
         << took << " s" << endl;
-    if (Pstream::parRun())
-    {
-        // The load balance: each processor's time outside the exchanges
-        const scalar busy = took - halo_.seconds();
-        Info<< "fiberCloud: processors busy outside the exchanges "
-            << returnReduce(busy, sumOp<scalar>())/Pstream::nProcs()
-            << " s on average, at most " << returnReduce(busy, maxOp<scalar>())
-            << " s" << endl;
-    }
+
     // The momentum balance is checked to round-off
     const fullPrecisionLog balance;
     Info<< "fiberCloud: force, torque on fibers " << forceOnFibers_ << " "

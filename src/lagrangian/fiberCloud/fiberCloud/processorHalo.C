@@ -44,31 +44,14 @@ Foam::scalar outsidePeriodic(const Foam::scalar x, const Foam::scalar lo,
 Foam::scalar Foam::processorHalo::distance
 (
     const boundBox& bb,
-    const point& p,
-    const bool images
+    const point& p
 ) const
 {
     // Separable: the nearest copy in each direction
     const vector& L = box_.L();
     const scalar dx = outsidePeriodic(p.x(), bb.min().x(), bb.max().x(), L.x());
     const scalar dy = outsidePeriodic(p.y(), bb.min().y(), bb.max().y(), L.y());
-    scalar dz = outside(p.z(), bb.min().z(), bb.max().z());
-    if (images)
-    {
-        // Mirrored in either wall, and translated by twice the gap
-        const scalar H = L.z();
-        for
-        (
-            const scalar z
-          : {
-                2*box_.zMin() - p.z(), 2*box_.zMax() - p.z(),
-                p.z() - 2*H, p.z() + 2*H
-            }
-        )
-        {
-            dz = min(dz, outside(z, bb.min().z(), bb.max().z()));
-        }
-    }
+    const scalar dz = outside(p.z(), bb.min().z(), bb.max().z());
     return Foam::sqrt(sqr(dx) + sqr(dy) + sqr(dz));
 }
 
@@ -135,11 +118,15 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
 (
     const List<fiberRecord>& mine,
     const scalar reach,
-    const bool images
+    labelList* sources
 ) const
 {
     if (!Pstream::parRun())
     {
+        if (sources)
+        {
+            sources->clear();
+        }
         return List<fiberRecord>();
     }
     const clockValue start(clockValue::now());
@@ -153,7 +140,7 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
         DynamicList<fiberRecord> send;
         for (const fiberRecord& r : mine)
         {
-            if (distance(procBoxes_[proci], r.centre, images) < reach)
+            if (distance(procBoxes_[proci], r.centre) < reach)
             {
                 send.append(r);
             }
@@ -164,10 +151,12 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
             toProc << send;
         }
     }
-    const List<fiberRecord> halo(receive<fiberRecord>(buffers));
+    const List<fiberRecord> halo
+    (
+        receive<fiberRecord>(buffers, start, sources)
+    );
     records_ += halo.size();
     ++recordExchanges_;
-    seconds_ += double(start.elapsed());
     return halo;
 }
 
@@ -188,16 +177,19 @@ void Foam::processorHalo::report(const label nMine) const
     {
         return;
     }
+    // The share over the processors that hold fibers
     const label nOthers = returnReduce(nMine, sumOp<label>()) - nMine;
     const scalar share =
         recordExchanges_ && nOthers
       ? scalar(records_)/(recordExchanges_*nOthers)
       : 0;
-    Info<< "halo: " << returnReduce(bytes_, sumOp<scalar>())/Pstream::nProcs()
+    const label holding = returnReduce(label(nMine > 0), sumOp<label>());
+    Info<< "exchanges: "
+        << returnReduce(bytes_, sumOp<scalar>())/Pstream::nProcs()
         << " bytes received per processor in " << exchanges_
         << " exchanges, at most " << returnReduce(bytes_, maxOp<scalar>())
         << "; the halos held "
-        << returnReduce(share, sumOp<scalar>())/Pstream::nProcs()
+        << returnReduce(share, sumOp<scalar>())/max(holding, 1)
         << " of the other processors' fibers; "
         << returnReduce(seconds_, sumOp<scalar>())/Pstream::nProcs()
         << " s in them (at most " << returnReduce(seconds_, maxOp<scalar>())

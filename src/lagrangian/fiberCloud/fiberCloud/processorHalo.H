@@ -10,12 +10,15 @@ Class
 
 Description
     What a processor needs of the others' fibers, and no more. The halo:
-    the records of the fibers whose centre, or a wall image's centre, lies
-    within a reach of this processor's mesh (periodic in x and y); the
-    contact and magnetic pairs take their partners from it. The hand-over:
-    what a model keeps of a fiber that has crossed to another processor,
-    sent to the processors whose mesh lies within a cell of this one's.
-    Counts the bytes each processor receives, for the log.
+    the records of the fibers whose centres lie within a reach of this
+    processor's mesh (periodic in x and y); the contact and magnetic pairs
+    take their partners from it. The hand-over: what a model keeps of a
+    fiber that has crossed to another processor, sent to the processors
+    whose mesh lies within a cell of this one's. Lists for each processor
+    (the deposits on its cells, the flow it samples, the reactions of the
+    pairs evaluated here). Counts the bytes each processor receives and
+    the seconds of the exchanges, for the log (OpenFOAM's own particle
+    transfers are not counted).
 
 SourceFiles
     processorHalo.C
@@ -69,20 +72,21 @@ class processorHalo
     // Private Member Functions
 
         //- Distance from a box to a point's nearest copy by a period in
-        //  x and y, or (with images) of its wall images' copies
-        scalar distance
-        (
-            const boundBox& bb,
-            const point& p,
-            const bool images
-        ) const;
+        //  x and y
+        scalar distance(const boundBox& bb, const point& p) const;
 
         //- Distance between box a and box b's nearest copy by a period
         scalar distance(const boundBox& a, const boundBox& b) const;
 
-        //- Receive what the processors sent, counting its bytes
+        //- Receive what the processors sent, counting its bytes and
+        //  time from start; with sources, the processor of each entry
         template<class T>
-        List<T> receive(PstreamBuffers& buffers) const;
+        List<T> receive
+        (
+            PstreamBuffers& buffers,
+            const clockValue& start,
+            labelList* sources = nullptr
+        ) const;
 
 
 public:
@@ -95,13 +99,13 @@ public:
 
     // Member Functions
 
-        //- The other processors' records within reach of this processor's
-        //  mesh, of their centres or (images) of their wall images'
+        //- The other processors' records whose centres lie within reach
+        //  of this processor's mesh; with sources, each one's processor
         List<fiberRecord> exchange
         (
             const List<fiberRecord>& mine,
             const scalar reach,
-            const bool images
+            labelList* sources = nullptr
         ) const;
 
         //- Send the offered entries to the neighbour processors; what they
@@ -109,11 +113,17 @@ public:
         template<class T>
         List<T> handOver(const List<T>& offered) const;
 
+        //- Send each processor its list; what they sent this one (with
+        //  sources, each entry's processor)
+        template<class T>
+        List<T> sendEach
+        (
+            const UList<DynamicList<T>>& toEach,
+            labelList* sources = nullptr
+        ) const;
+
         //- Clear the counts for a new step
         void newStep();
-
-        //- Seconds this processor spent in the exchanges this step
-        scalar seconds() const { return seconds_; }
 
         //- Log this step's bytes received per processor (mean, largest),
         //  the share of the other processors' fibers its halos took, for

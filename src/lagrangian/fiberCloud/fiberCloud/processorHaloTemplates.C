@@ -13,21 +13,34 @@ License
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 template<class T>
-Foam::List<T> Foam::processorHalo::receive(PstreamBuffers& buffers) const
+Foam::List<T> Foam::processorHalo::receive
+(
+    PstreamBuffers& buffers,
+    const clockValue& start,
+    labelList* sources
+) const
 {
     labelList sizes;
     buffers.finishedSends(sizes);
     DynamicList<T> received;
+    DynamicList<label> from;
     forAll(sizes, proci)
     {
         if (sizes[proci] > 0)
         {
             UIPstream fromProc(proci, buffers);
-            received.append(List<T>(fromProc));
+            const List<T> entries(fromProc);
+            received.append(entries);
+            from.append(labelList(entries.size(), proci));
             bytes_ += sizes[proci];
         }
     }
+    if (sources)
+    {
+        sources->transfer(from);
+    }
     ++exchanges_;
+    seconds_ += double(start.elapsed());
     return received;
 }
 
@@ -51,9 +64,36 @@ Foam::List<T> Foam::processorHalo::handOver(const List<T>& offered) const
             toProc << offered;
         }
     }
-    const List<T> received(receive<T>(buffers));
-    seconds_ += double(start.elapsed());
-    return received;
+    return receive<T>(buffers, start);
+}
+
+
+template<class T>
+Foam::List<T> Foam::processorHalo::sendEach
+(
+    const UList<DynamicList<T>>& toEach,
+    labelList* sources
+) const
+{
+    if (!Pstream::parRun())
+    {
+        if (sources)
+        {
+            sources->clear();
+        }
+        return List<T>();
+    }
+    const clockValue start(clockValue::now());
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(toEach, proci)
+    {
+        if (proci != Pstream::myProcNo() && toEach[proci].size())
+        {
+            UOPstream toProc(proci, buffers);
+            toProc << toEach[proci];
+        }
+    }
+    return receive<T>(buffers, start, sources);
 }
 
 

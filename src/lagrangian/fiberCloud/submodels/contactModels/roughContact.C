@@ -193,37 +193,6 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         wanted[i] = !subSteppingOnly || p.subStepping();
         mine[i++] = fiberRecord(p);
     }
-    const label nLocal = mine.size();
-    const scalar reach = l + D + max(parameters_.outerGap,
-        parameters_.roughness);
-    states_.clear();
-    ids_.clear();
-    for
-    (
-        const List<fiberRecord>& records
-      : {mine, cloud_.halo().exchange(mine, reach, false)}
-    )
-    {
-        for (const fiberRecord& r : records)
-        {
-            states_.push_back(r.body());
-            ids_.push_back(r.id);
-        }
-    }
-
-    bins_.reset
-    (
-        new fiberCore::periodicBins
-        (
-            toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()), reach,
-            {true, true, false}
-        )
-    );
-    for (std::size_t k = 0; k < states_.size(); ++k)
-    {
-        bins_->insert(k, states_[k].centre);
-    }
-
     // The fibers within contact range of each local one, and the gaps
     near_.clear();
     touching_ = 0;
@@ -253,6 +222,48 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
           + 0.5*(b.length + b.diameter)*max(b.omega.norm(), shearRate)
         );
     };
+    // The neighbours within the contacts' range, or within the closing
+    // distances of the fastest pair, whichever is farther
+    const label nLocal = mine.size();
+    scalar fastest = 0;
+    for (const fiberRecord& r : mine)
+    {
+        fastest = max(fastest, closing(r.body()));
+    }
+    reduce(fastest, maxOp<scalar>());
+    const scalar reach = l + D + max
+    (
+        max(parameters_.outerGap, parameters_.roughness),
+        parameters_.roughness + 2*fastest
+    );
+    states_.clear();
+    ids_.clear();
+    for
+    (
+        const List<fiberRecord>& records
+      : {mine, cloud_.halo().exchange(mine, reach)}
+    )
+    {
+        for (const fiberRecord& r : records)
+        {
+            states_.push_back(r.body());
+            ids_.push_back(r.id);
+        }
+    }
+
+    bins_.reset
+    (
+        new fiberCore::periodicBins
+        (
+            toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()), reach,
+            {true, true, false}
+        )
+    );
+    for (std::size_t k = 0; k < states_.size(); ++k)
+    {
+        bins_->insert(k, states_[k].centre);
+    }
+
     contactsNear_ = false;
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
     const scalar lone = fiberCore::loneContactStepLimit
@@ -284,6 +295,25 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             (
                 i.centre + bins_->minimumImage(j.centre - i.centre)
             );
+            // The surfaces are no nearer than the centres less the half
+            // lengths and radii: past the range, and past the closing
+            // distances (or with a contact that may form already found),
+            // the pair counts for nothing
+            const scalar farthest =
+                (cj - i.centre).norm() - 0.5*(i.length + j.length)
+              - 0.5*(i.diameter + j.diameter);
+            if
+            (
+                farthest >= max(range, engaged)
+             && (
+                    mayForm
+                 || farthest >= parameters_.roughness + closing(i)
+                      + closing(j)
+                )
+            )
+            {
+                continue;
+            }
             const fiberCore::closestPoints closest = fiberCore::segmentDistance
             (
                 i.centre, i.axis, i.length, cj, j.axis, j.length

@@ -12,8 +12,8 @@ License
 #include "eigenConversion.H"
 #include "torquePair.H"
 #include "stressletDipoles.H"
-#include "PstreamBuffers.H"
 #include "dictionaryKeys.H"
+#include "Tuple2.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -33,37 +33,49 @@ namespace couplingModels
 namespace
 {
 
-//- Send each processor its entries and add those received to field
+//- Add v to a remote cell's entry
 template<class Type>
-void exchangeRemote
+void accumulate
 (
-    Foam::List<Foam::DynamicList<Foam::Tuple2<Foam::label, Type>>>& remote,
+    Foam::Map<Type>& remote,
+    const Foam::label celli,
+    const Type& v
+)
+{
+    auto iter = remote.find(celli);
+    if (iter.found())
+    {
+        *iter += v;
+    }
+    else
+    {
+        remote.insert(celli, v);
+    }
+}
+
+
+//- Send each processor the sums on its cells, and add those received
+template<class Type>
+void addRemote
+(
+    const Foam::processorHalo& halo,
+    const Foam::List<Foam::Map<Type>>& remote,
     Foam::Field<Type>& field
 )
 {
     using namespace Foam;
 
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    List<DynamicList<Tuple2<label, Type>>> toEach(remote.size());
     forAll(remote, proci)
     {
-        if (proci != Pstream::myProcNo())
+        forAllConstIters(remote[proci], iter)
         {
-            UOPstream toProc(proci, buffers);
-            toProc << remote[proci];
+            toEach[proci].append(Tuple2<label, Type>(iter.key(), iter.val()));
         }
     }
-    buffers.finishedSends();
-    forAll(remote, proci)
+    for (const Tuple2<label, Type>& entry : halo.sendEach(toEach))
     {
-        if (proci != Pstream::myProcNo())
-        {
-            UIPstream fromProc(proci, buffers);
-            List<Tuple2<label, Type>> received(fromProc);
-            for (const Tuple2<label, Type>& entry : received)
-            {
-                field[entry.first()] += entry.second();
-            }
-        }
+        field[entry.first()] += entry.second();
     }
 }
 
@@ -102,16 +114,10 @@ void Foam::couplingModels::twoWayCoupling::addPointForce
         }
         else
         {
-            remote_[owner.first()].append
-            (
-                Tuple2<label, vector>(owner.second(), fc)
-            );
+            accumulate(remote_[owner.first()], owner.second(), fc);
             if (heldDrag > 0)
             {
-                remoteDrag_[owner.first()].append
-                (
-                    Tuple2<label, scalar>(owner.second(), kc)
-                );
+                accumulate(remoteDrag_[owner.first()], owner.second(), kc);
             }
         }
         torque_ += toFoam(c.centre) ^ fc;
@@ -209,8 +215,8 @@ void Foam::couplingModels::twoWayCoupling::finish()
 {
     if (Pstream::parRun())
     {
-        exchangeRemote(remote_, source_.field());
-        exchangeRemote(remoteDrag_, dragRate_.field());
+        addRemote(cloud_.halo(), remote_, source_.field());
+        addRemote(cloud_.halo(), remoteDrag_, dragRate_.field());
     }
 
     // The force as the fluid has it (the field's integral); the torque from

@@ -34,8 +34,7 @@ SourceFiles
 
 #include "couplingModel.H"
 #include "boxKernel.H"
-#include "DynamicList.H"
-#include "Tuple2.H"
+#include "Map.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,10 +64,10 @@ class twoWayCoupling
         //- Accumulated held drag per cell, then the drag rate
         volScalarField::Internal dragRate_;
 
-        //- Forces and held drags for cells of other processors: (local
-        //  cell there, value)
-        List<DynamicList<Tuple2<label, vector>>> remote_;
-        List<DynamicList<Tuple2<label, scalar>>> remoteDrag_;
+        //- Forces and held drags for cells of other processors, summed
+        //  by the local cell there
+        List<Map<vector>> remote_;
+        List<Map<scalar>> remoteDrag_;
 
         //- Totals given to the fluid: force, torque about the origin
         vector force_;

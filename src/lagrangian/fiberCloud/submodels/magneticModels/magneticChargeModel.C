@@ -189,6 +189,7 @@ Foam::magneticModels::magneticChargeModel::sumOf
 (
     std::unique_ptr<fiberCore::periodicPoleSum>& sum,
     const std::vector<fiberCore::magneticFiber>& fibers,
+    const std::vector<int>& processors,
     const scalar cutoff
 ) const
 {
@@ -205,8 +206,46 @@ Foam::magneticModels::magneticChargeModel::sumOf
             )
         );
     }
-    sum->setFibers(fibers);
+    sum->setFibers(fibers, processors, Pstream::myProcNo());
     return *sum;
+}
+
+
+std::vector<fiberCore::poleAction>
+Foam::magneticModels::magneticChargeModel::actionsOn
+(
+    const fiberCore::periodicPoleSum& sum,
+    const List<fiberCore::magneticFiber>& mine,
+    const fiberCore::pairRange& range,
+    const bool allMine
+) const
+{
+    if (!allMine || !sum.shared())
+    {
+        return sum.actionsOn(idsOf(mine), range);
+    }
+    // The pairs across processors shared: each processor sends the
+    // reactions of those it evaluated to the fibers' own
+    std::vector<fiberCore::poleReaction> reactions;
+    std::vector<fiberCore::poleAction> actions
+    (
+        sum.actionsOn(idsOf(mine), range, reactions)
+    );
+    List<DynamicList<heldRecord>> toEach(Pstream::nProcs());
+    for (const fiberCore::poleReaction& r : reactions)
+    {
+        toEach[r.processor].append(heldRecord(r.id, r.action));
+    }
+    Map<label> place(2*mine.size());
+    forAll(mine, k)
+    {
+        place.insert(mine[k].id, k);
+    }
+    for (const heldRecord& r : cloud_.halo().sendEach(toEach))
+    {
+        actions[place[r.id]] += r.action();
+    }
+    return actions;
 }
 
 
@@ -235,7 +274,7 @@ void Foam::magneticModels::magneticChargeModel::holdFarPairs
     scalar stiffest = 0;
     const std::vector<fiberCore::poleAction> actions
     (
-        whole.actionsOn(idsOf(mine), {nearRadius_, settings_.cutoff})
+        actionsOn(whole, mine, {nearRadius_, settings_.cutoff}, true)
     );
     forAll(mine, k)
     {
@@ -305,21 +344,26 @@ Foam::List<Foam::fiberRecord>
 Foam::magneticModels::magneticChargeModel::partnersOf
 (
     const List<fiberRecord>& here,
-    const scalar reach
+    const scalar reach,
+    std::vector<int>& processors
 ) const
 {
+    processors.clear();
     if (reach <= 0 || checkCutoff_)
     {
         return allProcessors(here);
     }
+    labelList sources;
     List<fiberRecord> partners(here);
     partners.append
     (
-        cloud_.halo().exchange
-        (
-            here, reach + cloud_.fiberDiameter(), settings_.wallImages
-        )
+        cloud_.halo().exchange(here, reach + cloud_.fiberDiameter(), &sources)
     );
+    if (Pstream::parRun())
+    {
+        processors.assign(here.size(), Pstream::myProcNo());
+        processors.insert(processors.end(), sources.begin(), sources.end());
+    }
     return partners;
 }
 
@@ -348,9 +392,10 @@ void Foam::magneticModels::magneticChargeModel::update
     const bool holding = nearRadius_ > 0;
     const bool wholeSum = holding && (fluidStep || checkHeldPairs_);
     const scalar reach = holding ? nearRadius_ : settings_.cutoff;
+    std::vector<int> processors;
     const List<fiberRecord> partners
     (
-        partnersOf(records, wholeSum ? settings_.cutoff : reach)
+        partnersOf(records, wholeSum ? settings_.cutoff : reach, processors)
     );
     std::vector<fiberCore::magneticFiber> fibers;
     fibers.reserve(partners.size());
@@ -366,9 +411,12 @@ void Foam::magneticModels::magneticChargeModel::update
     }
     ++updates_;
 
-    const fiberCore::periodicPoleSum& sum = sumOf(sum_, fibers, reach);
+    const fiberCore::periodicPoleSum& sum =
+        sumOf(sum_, fibers, processors, reach);
     const fiberCore::periodicPoleSum* whole =
-        wholeSum ? &sumOf(wholeSum_, fibers, settings_.cutoff) : nullptr;
+        wholeSum
+      ? &sumOf(wholeSum_, fibers, processors, settings_.cutoff)
+      : nullptr;
     if (holding && fluidStep)
     {
         holdFarPairs(*whole, mine);
@@ -387,7 +435,7 @@ void Foam::magneticModels::magneticChargeModel::update
     scalar error = 0, scale = 0;
     const std::vector<fiberCore::poleAction> actions
     (
-        sum.actionsOn(idsOf(mine), {0, reach})
+        actionsOn(sum, mine, {0, reach}, !subSteppingOnly)
     );
     forAll(mine, k)
     {

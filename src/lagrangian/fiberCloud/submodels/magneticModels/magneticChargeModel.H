@@ -28,9 +28,11 @@ Description
 
     In parallel a processor sums its fibers' pairs with its own and with
     the halo (processorHalo) of the other processors' fibers whose centres
-    or wall images lie within the cut-off of its mesh (within nearRadius
-    at the sub-steps that hold the rest); without a cut-off, or with
-    checkCutoff's direct sum, it gathers every fiber.
+    lie within the cut-off of its mesh (within nearRadius at the sub-steps
+    that hold the rest); a pair across two processors is evaluated on one
+    of them, which sends the other its reaction, where all fibers' actions
+    are summed (the fluid step). Without a cut-off, or with checkCutoff's
+    direct sum, a processor gathers every fiber.
 
     \verbatim
         magnetic
@@ -151,14 +153,28 @@ class magneticChargeModel
         //  taken as a contact's at the fiber's most mobile point
         scalar stepLimitOfPairs(const scalar stiffness) const;
 
-        //- The pole sum over the fibers, its cell list for pairs within
-        //  the given cut-off; made at the first update, kept (with the
-        //  room of its arrays) for the next
+        //- The pole sum over the fibers (on the given processors, where
+        //  not empty), its cell list for pairs within the given cut-off;
+        //  made at the first update, kept (with the room of its arrays)
+        //  for the next
         const fiberCore::periodicPoleSum& sumOf
         (
             std::unique_ptr<fiberCore::periodicPoleSum>& sum,
             const std::vector<fiberCore::magneticFiber>& fibers,
+            const std::vector<int>& processors,
             const scalar cutoff
+        ) const;
+
+        //- The actions on the fibers mine of the pairs in range; where
+        //  they are allMine (this processor's fibers) and the sum spread
+        //  over processors, each pair across two evaluated on one of them
+        //  and its reaction sent to the other
+        std::vector<fiberCore::poleAction> actionsOn
+        (
+            const fiberCore::periodicPoleSum& sum,
+            const List<fiberCore::magneticFiber>& mine,
+            const fiberCore::pairRange& range,
+            const bool allMine
         ) const;
 
         //- The fibers' ids
@@ -179,11 +195,13 @@ class magneticChargeModel
         //- The fibers whose pairs with this processor's are summed: its
         //  own, then the halo within reach (the cut-off, or nearRadius at
         //  the sub-steps that hold the rest; all for reach 0 or with
-        //  checkCutoff's direct sum)
+        //  checkCutoff's direct sum), with each one's processor in
+        //  parallel runs with a halo (else processors is empty)
         List<fiberRecord> partnersOf
         (
             const List<fiberRecord>& here,
-            const scalar reach
+            const scalar reach,
+            std::vector<int>& processors
         ) const;
 
         //- Sum the held pairs of the local fibers into held_; stop if

@@ -11,7 +11,7 @@ License
 #include "fiberCloud.H"
 #include "eigenConversion.H"
 #include "fvcGrad.H"
-#include "PstreamBuffers.H"
+#include "Tuple2.H"
 #include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -110,52 +110,42 @@ void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
         }
     }
 
-    // Send the owners their cells asked for, answer the others' with
-    // values, then collect
-    List<labelList> requested(Pstream::nProcs());
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    // Send the owners the cells asked for (with the lattice index to file
+    // the answer under), and answer the others' with values
+    List<DynamicList<labelPair>> asked(Pstream::nProcs());
     forAll(wanted, proci)
     {
-        if (proci != Pstream::myProcNo())
+        forAllConstIters(wanted[proci], iter)
         {
-            requested[proci] = wanted[proci].sortedToc();
-            labelList cells(requested[proci].size());
-            forAll(cells, i)
-            {
-                cells[i] = wanted[proci][requested[proci][i]];
-            }
-            UOPstream toProc(proci, buffers);
-            toProc << cells;
+            asked[proci].append(labelPair(iter.key(), iter.val()));
         }
     }
-    buffers.finishedSends();
-
-    PstreamBuffers replies(Pstream::commsTypes::nonBlocking);
-    forAll(wanted, proci)
+    labelList from;
+    const List<labelPair> questions
+    (
+        cloud_.halo().sendEach(asked, &from)
+    );
+    List<DynamicList<Tuple2<label, FixedList<scalar, 12>>>> answers
+    (
+        Pstream::nProcs()
+    );
+    forAll(questions, i)
     {
-        if (proci != Pstream::myProcNo())
-        {
-            UIPstream fromProc(proci, buffers);
-            UOPstream toProc(proci, replies);
-            toProc << UIndirectList<FixedList<scalar, 12>>
+        answers[from[i]].append
+        (
+            Tuple2<label, FixedList<scalar, 12>>
             (
-                local_, labelList(fromProc)
-            );
-        }
+                questions[i].first(), local_[questions[i].second()]
+            )
+        );
     }
-    replies.finishedSends();
-
-    forAll(requested, proci)
+    for
+    (
+        const Tuple2<label, FixedList<scalar, 12>>& answer
+      : cloud_.halo().sendEach(answers)
+    )
     {
-        if (proci != Pstream::myProcNo())
-        {
-            UIPstream fromProc(proci, replies);
-            const List<FixedList<scalar, 12>> answer(fromProc);
-            forAll(answer, i)
-            {
-                remote_.insert(requested[proci][i], answer[i]);
-            }
-        }
+        remote_.insert(answer.first(), answer.second());
     }
 }
 
