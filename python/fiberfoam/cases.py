@@ -36,13 +36,15 @@ def run_solver(case, solver="fiberFoam"):
     return case
 
 
-def run_parallel(case, n_procs, solver="fiberFoam"):
+def run_parallel(case, n_procs, solver="fiberFoam", timeout=None):
     """decomposePar, then the solver on n_procs processes (more than the
-    machine's cores oversubscribe them)."""
+    machine's cores oversubscribe them); with a timeout [s], mpirun stops
+    the job after it (a run that hangs fails)."""
     run(case, "decomposePar", "-force")
     over = ["--oversubscribe"] if n_procs > (os.cpu_count() or 1) else []
-    run(case, "mpirun", *over, "-np", str(n_procs), solver, "-parallel",
-        log="log." + solver)
+    limit = ["--timeout", str(timeout)] if timeout else []
+    run(case, "mpirun", *over, *limit, "-np", str(n_procs), solver,
+        "-parallel", log="log." + solver)
     return case
 
 

@@ -8,7 +8,8 @@ sixteenth of the box side) with contacts and magnetic charges cut off at
 the needing fibers sub-stepping. Decomposed (2 1 1), (2 1 2) and (2 2 2),
 one-way coupled: every fiber's history equals serial to 1e-10 relative
 (also at ten times the shear on (8 1 1), where pairs that may touch
-within the step lie beyond the contact range),
+within the step lie beyond the contact range, and with two fibers on
+(4 1 1), two processors holding neither fibers nor a halo),
 fibers cross processors, the bytes a processor receives per step and the
 share of the other processors' fibers its halos hold fall with the
 process count, and that share is below a half (gathering every fiber
@@ -23,7 +24,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberfoam.cases import (  # noqa: E402
-    make_case, run_parallel, run_solver, set_linear_couette)
+    make_case, run_parallel, run_solver, set_linear_couette,
+    write_fiber_positions)
 from fiberfoam.jeffery import read_history  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -37,6 +39,12 @@ MAGNETIC = ("{ type magneticCharges; H0 1000; direction (0 0 1); "
             "saturation 1.7e6; } fieldTorque true; periodicShells 0; "
             f"wallImages true; cutoff {1.2 * LENGTH}; "
             f"nearRadius {0.8 * LENGTH}; }}")
+# Two fibers 0.1 mm apart, cut off at 0.15 mm: no halo reaches the outer
+# slabs of a (4 1 1) decomposition
+SPARSE_MAGNETIC = ("{ type magneticCharges; H0 3000; direction (0 0 1); "
+                   "magnetisation { type saturating; susceptibility 1000; "
+                   "saturation 1.7e6; } fieldTorque true; "
+                   "periodicShells 0; wallImages true; cutoff 1.5e-4; }")
 CONTACT = ("{ type roughContact; roughness 1.25e-7; friction 0.3; "
            "frictionLaw coulomb; lubrication reynolds; outerGap 5e-7; }")
 def run_case(n_procs, layout=None, uwall=1e-2, steps=10):
@@ -88,14 +96,18 @@ def crossed_processors(history, n_fibers):
 
 
 def difference(history, serial):
-    """Largest relative difference of the histories, by quantity."""
+    """Largest difference of the histories relative to the largest
+    component, by vector (position, axis, velocity, angular velocity)."""
     if history["t"].size != serial["t"].size or np.any(
             history["fiberId"] != serial["fiberId"]):
         return np.inf
-    return max(np.abs(history[c] - serial[c]).max() / np.abs(serial[c]).max()
-               for c in ("x", "y", "z", "axis_x", "axis_y", "axis_z",
-                         "U_x", "U_y", "U_z", "omega_x", "omega_y",
-                         "omega_z"))
+    worst = 0
+    for vector in ("", "axis_", "U_", "omega_"):
+        columns = [f"{vector}{c}" for c in "xyz"]
+        a = np.column_stack([history[c] for c in columns])
+        b = np.column_stack([serial[c] for c in columns])
+        worst = max(worst, np.abs(a - b).max() / np.abs(b).max())
+    return worst
 
 
 def fast_shear():
@@ -108,6 +120,41 @@ def fast_shear():
     print(f"ten times the shear, 8 processors (8 1 1): max relative "
           f"difference from serial {worst:.2e} (tolerance {TOLERANCE:g}): "
           f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
+def sparse():
+    """Two fibers on four slabs: the outer two processors have neither
+    fibers nor a halo, and still take part in every exchange."""
+    histories = []
+    for n_procs in (1, 4):
+        entries = [(PROPERTIES, "magnetic", SPARSE_MAGNETIC),
+                   (PROPERTIES, "bodyForce/type", "none"),
+                   ("controlDict", "endTime", 0.02)]
+        if n_procs > 1:
+            entries += [("decomposeParDict", "numberOfSubdomains", 4),
+                        ("decomposeParDict", "coeffs/n", "(4 1 1)")]
+        case = make_case(os.path.join(HERE, "fiberBox"), os.path.join(
+            HERE, "runs", f"haloSparse_{n_procs}"), entries)
+        write_fiber_positions(case, [((0.45e-3, 0.5e-3, 0.5e-3), (1, 0, 1)),
+                                     ((0.55e-3, 0.5e-3, 0.5e-3), (1, 0, 1))])
+        set_linear_couette(case)
+        try:
+            if n_procs > 1:
+                run_parallel(case, n_procs, timeout=120)
+            else:
+                run_solver(case)
+        except RuntimeError as error:
+            print(f"two fibers on (4 1 1): {n_procs} processes failed "
+                  f"or hung: {str(error).splitlines()[0]}: FAIL")
+            return False
+        histories.append(read_history(os.path.join(
+            case, "postProcessing/fiberCloud/0/fiberHistory.dat")))
+    worst = difference(histories[1], histories[0])
+    ok = worst <= TOLERANCE
+    print(f"two fibers on (4 1 1), two processors without fibers or halo: "
+          f"max relative difference from serial {worst:.2e} (tolerance "
+          f"{TOLERANCE:g}): {'PASS' if ok else 'FAIL'}")
     return ok
 
 
@@ -143,7 +190,8 @@ def main():
           f"share ({share_list}) fall with the process count: "
           f"{'PASS' if falling else 'FAIL'}")
     failures += not fast_shear()
-    print(f"{2 + len(DECOMPOSITIONS) - failures} passed, {failures} failed")
+    failures += not sparse()
+    print(f"{3 + len(DECOMPOSITIONS) - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

@@ -108,6 +108,7 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
         dict.getOrDefault<label>("reflections", 1),
         dict.getOrDefault<scalar>("cutoff", 0)
     },
+    spread_(false),
     stiffestPair_(0),
     evaluations_(0),
     heldEvaluations_(0),
@@ -220,16 +221,19 @@ Foam::magneticModels::magneticChargeModel::actionsOn
     const bool allMine
 ) const
 {
-    if (!allMine || !sum.shared())
+    if (!allMine || !spread_)
     {
         return sum.actionsOn(idsOf(mine), range);
     }
     // The pairs across processors shared: each processor sends the
-    // reactions of those it evaluated to the fibers' own
+    // reactions of those it evaluated to the fibers' own (every processor
+    // takes part, also one without fibers or halo)
     std::vector<fiberCore::poleReaction> reactions;
     std::vector<fiberCore::poleAction> actions
     (
-        sum.actionsOn(idsOf(mine), range, reactions)
+        sum.shared()
+      ? sum.actionsOn(idsOf(mine), range, reactions)
+      : sum.actionsOn(idsOf(mine), range)
     );
     List<DynamicList<heldRecord>> toEach(Pstream::nProcs());
     for (const fiberCore::poleReaction& r : reactions)
@@ -349,10 +353,12 @@ Foam::magneticModels::magneticChargeModel::partnersOf
 ) const
 {
     processors.clear();
+    spread_ = false;
     if (reach <= 0 || checkCutoff_)
     {
         return allProcessors(here);
     }
+    spread_ = Pstream::parRun();
     labelList sources;
     List<fiberRecord> partners(here);
     partners.append

@@ -128,6 +128,10 @@ class magneticChargeModel
         //- The held pairs' share of it, summed at the fluid step's start
         HashTable<fiberCore::poleAction, label, Hash<label>> held_;
 
+        //- Whether this update's partners are spread over processors (a
+        //  halo, not every fiber gathered)
+        mutable bool spread_;
+
         //- The stiffest pole pair of the cloud at the last update, of the
         //  pairs summed at each sub-step
         scalar stiffestPair_;
