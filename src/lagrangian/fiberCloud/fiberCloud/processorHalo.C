@@ -10,7 +10,6 @@ License
 #include "processorHalo.H"
 #include "shearBox.H"
 #include "fvMesh.H"
-#include "PstreamBuffers.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -121,40 +120,22 @@ Foam::List<Foam::fiberRecord> Foam::processorHalo::exchange
     labelList* sources
 ) const
 {
-    if (!Pstream::parRun())
-    {
-        if (sources)
-        {
-            sources->clear();
-        }
-        return List<fiberRecord>();
-    }
-    const clockValue start(clockValue::now());
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    List<DynamicList<fiberRecord>> toEach(procBoxes_.size());
     forAll(procBoxes_, proci)
     {
-        if (proci == Pstream::myProcNo())
-        {
-            continue;
-        }
-        DynamicList<fiberRecord> send;
         for (const fiberRecord& r : mine)
         {
-            if (distance(procBoxes_[proci], r.centre) < reach)
+            if
+            (
+                proci != Pstream::myProcNo()
+             && distance(procBoxes_[proci], r.centre) < reach
+            )
             {
-                send.append(r);
+                toEach[proci].append(r);
             }
         }
-        if (send.size())
-        {
-            UOPstream toProc(proci, buffers);
-            toProc << send;
-        }
     }
-    const List<fiberRecord> halo
-    (
-        receive<fiberRecord>(buffers, start, sources)
-    );
+    const List<fiberRecord> halo(sendEach(toEach, sources));
     records_ += halo.size();
     ++recordExchanges_;
     return halo;

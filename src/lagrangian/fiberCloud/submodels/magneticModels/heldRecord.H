@@ -9,9 +9,10 @@ Class
     Foam::heldRecord
 
 Description
-    A fiber's held pole pairs (fiberCore::poleAction, summed at the fluid
-    step's start) as processors exchange it when the fiber changes
-    processor within the step: its id and the action's numbers in a list.
+    A fiber's pole action (fiberCore::poleAction) as processors exchange
+    it: the held pole pairs of a fiber that changes processor within the
+    step, and the reaction of the pairs another processor evaluated. Its
+    id and the action's numbers in a list.
 
 SourceFiles
     heldRecord.C
