@@ -9,14 +9,24 @@ empty cloud), interleaved round by round. Prints each one's wall-clock
 seconds per step (its mean over the steps after the first; the median
 over the rounds) and the ratios to pimpleFoam.
 
+Wall-clock rounds spread by more than the differences on this machine.
+With --instructions the three run under valgrind's callgrind instead,
+which counts the instructions executed: the same count for the same
+binary and input, whatever else the machine does. Each runs N and 2 N
+steps; the difference over N is the instructions per step, without the
+start-up. fiberFoam without a cloud and with a cloud of no fibers are
+the same binary, so their difference is the cloud's own work.
+
 A benchmark, not a test: it prints figures and passes no verdict.
 
 Usage: benchmarks/overheadBenchmark.py [--cells 32] [--steps 30]
-           [--rounds 3]
+           [--rounds 3] [--instructions [--steps 3]]
 """
 
 import argparse
 import os
+import re
+import shutil
 import sys
 
 import numpy as np
@@ -27,6 +37,7 @@ sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
 from fiberCloudBenchmark import step_times  # noqa: E402
 from fiberfoam.cases import (  # noqa: E402
     make_case, run_solver, set_linear_couette)
+from fiberfoam.foamFields import run  # noqa: E402
 
 TEMPLATE = os.path.join(os.environ["FIBERFOAM_DIR"], "tests/cases/fiberBox")
 RUNS = {
@@ -36,7 +47,9 @@ RUNS = {
 }
 
 
-def seconds_per_step(name, solver, without_cloud, cells, steps):
+def prepared_case(name, without_cloud, cells, steps):
+    """The shear box of cells^3 for steps steps, with a cloud of no fibers
+    or without a cloud."""
     entries = [("caseParameters", n, cells) for n in ("nx", "ny", "nz")] \
         + [("controlDict", "endTime", steps * 0.005),
            ("controlDict", "writeInterval", 1000)]
@@ -48,9 +61,46 @@ def seconds_per_step(name, solver, without_cloud, cells, steps):
         skip=("fiberCloudProperties", "fiberPositions")
         if without_cloud else ())
     set_linear_couette(case)
+    return case
+
+
+def seconds_per_step(name, solver, without_cloud, cells, steps):
+    case = prepared_case(name, without_cloud, cells, steps)
     run_solver(case, solver)
     with open(os.path.join(case, "log." + solver)) as f:
         return np.mean(step_times(f.read()))
+
+
+def instructions(name, solver, without_cloud, cells, steps):
+    """The instructions the solver executes over steps steps (callgrind)."""
+    case = prepared_case(name, without_cloud, cells, steps)
+    run(case, "valgrind", "--tool=callgrind",
+        "--callgrind-out-file=callgrind.out", solver, log="log." + solver)
+    with open(os.path.join(case, "log." + solver)) as f:
+        return int(re.search(r"== Collected : (\d+)", f.read()).group(1))
+
+
+def count_instructions(cells, steps):
+    """Instructions per step of each run (2 N steps less N steps)."""
+    if shutil.which("valgrind") is None:
+        sys.exit("overheadBenchmark: --instructions needs valgrind "
+                 "(Debian package valgrind)")
+    per_step = {}
+    for k, (name, (solver, without_cloud)) in enumerate(RUNS.items()):
+        counts = [instructions(f"overhead{k}", solver, without_cloud, cells,
+                               n) for n in (steps, 2 * steps)]
+        per_step[name] = (counts[1] - counts[0]) / steps
+    reference = per_step["pimpleFoam"]
+    print(f"{cells}^3 cells, instructions per step ({2 * steps} steps less "
+          f"{steps})")
+    print(f"{'run':>30} {'instructions':>14} {'/ pimpleFoam':>13}")
+    for name, count in per_step.items():
+        print(f"{name:>30} {count:14.6g} {count / reference:13.4f}")
+    cloud = per_step["fiberFoam, cloud of no fibers"] \
+        - per_step["fiberFoam, no cloud"]
+    print(f"the cloud of no fibers: {cloud:.6g} instructions per step, "
+          f"{cloud / per_step['fiberFoam, no cloud']:.2e} of the step "
+          "without it")
 
 
 def main():
@@ -58,7 +108,12 @@ def main():
     parser.add_argument("--cells", type=int, default=32)
     parser.add_argument("--steps", type=int, default=30)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--instructions", action="store_true",
+                        help="count instructions under callgrind")
     args = parser.parse_args()
+    if args.instructions:
+        count_instructions(args.cells, args.steps)
+        return 0
     times = {name: [] for name in RUNS}
     for _ in range(args.rounds):
         for k, (name, (solver, without_cloud)) in enumerate(RUNS.items()):
