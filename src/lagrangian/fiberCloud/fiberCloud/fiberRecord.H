@@ -11,8 +11,9 @@ Class
 Description
     A fiber's state as processors exchange it (the contact and magnetic
     halos of processorHalo, the history): id, centre, axis, velocity,
-    angular velocity, length and diameter, streamed in that order, with
-    its views as fiberCore's bodies.
+    angular velocity, length and diameter, streamed in that order (as one
+    block of bytes in binary streams: lists of records are contiguous),
+    with its views as fiberCore's bodies.
 
 SourceFiles
     fiberRecord.C
@@ -67,6 +68,10 @@ struct fiberRecord
 
 Istream& operator>>(Istream& is, fiberRecord& r);
 Ostream& operator<<(Ostream& os, const fiberRecord& r);
+
+//- Plain data: lists of records stream as blocks of bytes
+template<>
+struct is_contiguous<fiberRecord> : std::true_type {};
 
 
 

@@ -74,9 +74,6 @@ private:
         //- Offset in block b of lattice index i, -1 outside
         label offset(const block& b, const label i) const;
 
-        //- Offset in this processor's block of a mapped lattice cell
-        label mappedOffset(const std::array<int, 3>& ijk) const;
-
         //- Lattice cell (i, j, k) of lattice index i
         std::array<int, 3> ijkOf(const label i) const;
 
@@ -108,8 +105,16 @@ public:
             return labelPair(proc_[o], cell_[o]);
         }
 
+        //- Offset in this processor's block of a mapped lattice cell
+        label mappedOffset(const std::array<int, 3>& ijk) const;
+
         //- Cells of this processor's block
         label size() const { return proc_.size(); }
+
+        //- Processor and local cell there of each cell of the block, by
+        //  offset (-1: none)
+        const labelList& procs() const { return proc_; }
+        const labelList& cells() const { return cell_; }
 };
 
 

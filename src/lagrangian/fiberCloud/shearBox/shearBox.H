@@ -108,6 +108,9 @@ public:
             return owners_->owner(ijk);
         }
 
+        //- The lattice cells this processor maps, and their owners
+        const latticeOwners& owners() const { return owners_(); }
+
         //- Cloud-in-cell deposition kernel on this lattice
         fiberCore::boxKernel kernel() const;
 

@@ -64,6 +64,10 @@ struct heldRecord
 Istream& operator>>(Istream& is, heldRecord& r);
 Ostream& operator<<(Ostream& os, const heldRecord& r);
 
+//- Plain data: lists of records stream as blocks of bytes
+template<>
+struct is_contiguous<heldRecord> : std::true_type {};
+
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

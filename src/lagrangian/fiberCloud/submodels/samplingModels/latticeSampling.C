@@ -35,13 +35,7 @@ Foam::samplingModels::latticeSampling::values
     const std::array<int, 3>& ijk
 ) const
 {
-    const shearBox& box = cloud_.box();
-    const labelPair owner(box.owner(ijk));
-    if (owner.first() == Pstream::myProcNo())
-    {
-        return local_[owner.second()];
-    }
-    return remote_[box.index(ijk)];
+    return mapped_[cloud_.box().owners().mappedOffset(ijk)];
 }
 
 
@@ -55,9 +49,36 @@ Foam::samplingModels::latticeSampling::latticeSampling
 :
     samplingModel(dict, cloud),
     kernel_(cloud.box().kernel()),
-    timeIndex_(-1)
+    mapped_(cloud.box().owners().size()),
+    timeIndex_(-1),
+    asked_(Pstream::nProcs())
 {
     warnUnknownKeys(dict, {"type"});
+
+    // Ask each processor once for the cells of it this one maps, with the
+    // offset to file its values under
+    const latticeOwners& owners = cloud.box().owners();
+    List<DynamicList<labelPair>> asking(Pstream::nProcs());
+    forAll(owners.procs(), o)
+    {
+        const label proci = owners.procs()[o];
+        if (proci >= 0 && proci != Pstream::myProcNo())
+        {
+            asking[proci].append(labelPair(o, owners.cells()[o]));
+        }
+    }
+    if (Pstream::parRun())
+    {
+        labelList from;
+        const List<labelPair> questions
+        (
+            cloud.halo().sendEach(asking, &from)
+        );
+        forAll(questions, i)
+        {
+            asked_[from[i]].append(questions[i]);
+        }
+    }
 }
 
 
@@ -65,79 +86,53 @@ Foam::samplingModels::latticeSampling::latticeSampling
 
 void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
 {
-    if (U.time().timeIndex() != timeIndex_)
+    if (U.time().timeIndex() == timeIndex_)
     {
-        timeIndex_ = U.time().timeIndex();
-        remote_.clear();
-        const volTensorField gradU(fvc::grad(U));
-        local_.setSize(U.size());
-        forAll(local_, celli)
+        return;
+    }
+    timeIndex_ = U.time().timeIndex();
+    const volTensorField gradU(fvc::grad(U));
+    List<FixedList<scalar, 12>> local(U.size());
+    forAll(local, celli)
+    {
+        for (direction c = 0; c < 3; ++c)
         {
-            for (direction c = 0; c < 3; ++c)
-            {
-                local_[celli][c] = U[celli][c];
-            }
-            for (direction c = 0; c < 9; ++c)
-            {
-                local_[celli][3 + c] = gradU[celli][c];
-            }
+            local[celli][c] = U[celli][c];
+        }
+        for (direction c = 0; c < 9; ++c)
+        {
+            local[celli][3 + c] = gradU[celli][c];
         }
     }
 
+    const latticeOwners& owners = cloud_.box().owners();
+    forAll(mapped_, o)
+    {
+        if (owners.procs()[o] == Pstream::myProcNo())
+        {
+            mapped_[o] = local[owners.cells()[o]];
+        }
+    }
     if (!Pstream::parRun())
     {
         return;
     }
-
-    // The stencil cells of this processor's fibers that others own, and
-    // this step has not fetched yet: by lattice index, their owner's cell
-    const shearBox& box = cloud_.box();
-    List<Map<label>> wanted(Pstream::nProcs());
-    for (const fiberParticle& p : cloud_)
-    {
-        for
-        (
-            const fiberCore::kernelWeight& w
-          : kernel_.weights(toEigen(p.position()))
-        )
-        {
-            const labelPair owner(box.owner(w.ijk));
-            const label index = box.index(w.ijk);
-            if (owner.first() != Pstream::myProcNo() && !remote_.found(index))
-            {
-                wanted[owner.first()].set(index, owner.second());
-            }
-        }
-    }
-
-    // Send the owners the cells asked for (with the lattice index to file
-    // the answer under), and answer the others' with values
-    List<DynamicList<labelPair>> asked(Pstream::nProcs());
-    forAll(wanted, proci)
-    {
-        forAllConstIters(wanted[proci], iter)
-        {
-            asked[proci].append(labelPair(iter.key(), iter.val()));
-        }
-    }
-    labelList from;
-    const List<labelPair> questions
-    (
-        cloud_.halo().sendEach(asked, &from)
-    );
     List<DynamicList<Tuple2<label, FixedList<scalar, 12>>>> answers
     (
         Pstream::nProcs()
     );
-    forAll(questions, i)
+    forAll(asked_, proci)
     {
-        answers[from[i]].append
-        (
-            Tuple2<label, FixedList<scalar, 12>>
+        for (const labelPair& cell : asked_[proci])
+        {
+            answers[proci].append
             (
-                questions[i].first(), local_[questions[i].second()]
-            )
-        );
+                Tuple2<label, FixedList<scalar, 12>>
+                (
+                    cell.first(), local[cell.second()]
+                )
+            );
+        }
     }
     for
     (
@@ -145,7 +140,7 @@ void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
       : cloud_.halo().sendEach(answers)
     )
     {
-        remote_.insert(answer.first(), answer.second());
+        mapped_[answer.first()] = answer.second();
     }
 }
 

@@ -13,8 +13,11 @@ Description
     weights (cloud-in-cell over the cell centres, linear extrapolation next
     to the walls): u and fvc::grad(U) at a fiber centre are the weighted
     sums of the 8 cells around it. Exact for linear fields, the adjoint of
-    the two-way deposition, and bit-identical in serial and parallel: the
-    values of stencil cells on other processors are fetched each step.
+    the two-way deposition, and bit-identical in serial and parallel: once a
+    fluid step each processor fetches the values of every lattice cell it
+    maps (latticeOwners: its own and a halo as wide as the stencil) from
+    the processors owning them, and samples at the sub-steps without
+    exchanging.
 
     \verbatim
         sampling
@@ -54,21 +57,22 @@ class latticeSampling
 
         fiberCore::boxKernel kernel_;
 
-        //- u and grad(u) of each local cell, as 12 numbers
-        List<FixedList<scalar, 12>> local_;
+        //- u and grad(u) of each lattice cell this processor maps, by its
+        //  offset in the block (latticeOwners), as 12 numbers
+        List<FixedList<scalar, 12>> mapped_;
 
-        //- Time step local_ was filled in (the fluid is frozen over the
+        //- Time step mapped_ was filled in (the fluid is frozen over the
         //  cloud's sub-steps)
         label timeIndex_;
 
-        //- The same for the stencil cells of other processors, by lattice
-        //  index, fetched as this time step's sub-steps ask for them
-        HashTable<FixedList<scalar, 12>, label, Hash<label>> remote_;
+        //- Per processor: the cells it maps that this processor owns, as
+        //  (offset in its block, local cell here)
+        List<DynamicList<labelPair>> asked_;
 
 
     // Private Member Functions
 
-        //- Values of a lattice cell: local or fetched
+        //- Values of a mapped lattice cell
         const FixedList<scalar, 12>& values(const std::array<int, 3>& ijk)
             const;
 
