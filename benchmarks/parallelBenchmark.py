@@ -66,7 +66,8 @@ def main():
     print(f"{args.fibers} fibers, {SCENE}, {args.steps} steps, "
           f"{args.rounds} rounds")
     print(f"serial {serial:.3f} s per step, -np 2 {two:.3f} s per step: "
-          f"speed-up {serial / two:.2f}")
+          f"speed-up {serial / two:.2f}; by round: "
+          + ", ".join(f"{a / b:.2f}" for a, b in zip(times[1], times[2])))
 
     print("| processes | layout | bytes received per processor and step "
           "| halos' share of the other processors' fibers |")

@@ -340,12 +340,22 @@ void fiberCore::periodicPoleSum::setFibers
         {
             order[j] = j;
         }
+        // By bin, and in each bin this processor's fibers first
+        const auto other = [&](const std::size_t j)
+        {
+            return !processors.empty() && processors[j] != me;
+        };
         std::stable_sort
         (
             order.begin(), order.end(),
-            [&bin](std::size_t a, std::size_t b) { return bin[a] < bin[b]; }
+            [&](const std::size_t a, const std::size_t b)
+            {
+                return bin[a] < bin[b]
+                    || (bin[a] == bin[b] && other(b) && !other(a));
+            }
         );
         binStart_.assign(bins_->size() + 1, 0);
+        std::vector<std::size_t> mine(bins_->size(), 0);
         for (std::size_t j = 0; j < order.size(); ++j)
         {
             fibers_[j] = fibers[order[j]];
@@ -354,9 +364,12 @@ void fiberCore::periodicPoleSum::setFibers
                 processor_[j] = processors[order[j]];
             }
             ++binStart_[bin[order[j]] + 1];
+            mine[bin[order[j]]] += !other(order[j]);
         }
+        mineEnd_.resize(bins_->size());
         for (std::size_t b = 0; b < bins_->size(); ++b)
         {
+            mineEnd_[b] = binStart_[b] + mine[b];
             binStart_[b + 1] += binStart_[b];
         }
     }
@@ -546,13 +559,16 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         (
             f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
         );
+        // Another processor's fiber pairs only with this one's
+        const bool other = shared && !wanted[i];
         bins_->forBinsAround
         (
             f.centre, binReach,
             [&](const std::size_t bin, const vector3& shift)
             {
                 const vector3 offset(shift - f.centre);
-                const std::size_t end = binStart_[bin + 1];
+                const std::size_t end =
+                    other ? mineEnd_[bin] : binStart_[bin + 1];
                 for
                 (
                     std::size_t j = std::max(binStart_[bin], i + 1);

@@ -194,9 +194,11 @@ class periodicPoleSum
         std::unordered_map<int, std::size_t> indexOf_;
 
         //- Cell list over the fibers, for a cut-off below half the box:
-        //  the fibers of bin b from binStart_[b] to binStart_[b + 1]
+        //  the fibers of bin b from binStart_[b] to binStart_[b + 1], this
+        //  processor's first, up to mineEnd_[b]
         std::unique_ptr<periodicBins> bins_;
         std::vector<std::size_t> binStart_;
+        std::vector<std::size_t> mineEnd_;
 
         //- The bins' smallest size asked for when they were made
         double binSize_;
