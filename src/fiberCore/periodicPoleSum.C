@@ -340,22 +340,12 @@ void fiberCore::periodicPoleSum::setFibers
         {
             order[j] = j;
         }
-        // By bin, and in each bin this processor's fibers first
-        const auto other = [&](const std::size_t j)
-        {
-            return !processors.empty() && processors[j] != me;
-        };
         std::stable_sort
         (
             order.begin(), order.end(),
-            [&](const std::size_t a, const std::size_t b)
-            {
-                return bin[a] < bin[b]
-                    || (bin[a] == bin[b] && other(b) && !other(a));
-            }
+            [&bin](std::size_t a, std::size_t b) { return bin[a] < bin[b]; }
         );
         binStart_.assign(bins_->size() + 1, 0);
-        std::vector<std::size_t> mine(bins_->size(), 0);
         for (std::size_t j = 0; j < order.size(); ++j)
         {
             fibers_[j] = fibers[order[j]];
@@ -364,12 +354,9 @@ void fiberCore::periodicPoleSum::setFibers
                 processor_[j] = processors[order[j]];
             }
             ++binStart_[bin[order[j]] + 1];
-            mine[bin[order[j]]] += !other(order[j]);
         }
-        mineEnd_.resize(bins_->size());
         for (std::size_t b = 0; b < bins_->size(); ++b)
         {
-            mineEnd_[b] = binStart_[b] + mine[b];
             binStart_[b + 1] += binStart_[b];
         }
     }
@@ -509,9 +496,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
 ) const
 {
     std::vector<poleAction> actions;
-    const bool binned =
-        bins_ && range.outer > 0 && range.outer <= settings_.cutoff;
-    if (!binned || (!shared && 2*ids.size() < fibers_.size()))
+    if (!bins_ || range.outer <= 0 || range.outer > settings_.cutoff)
     {
         for (const int id : ids)
         {
@@ -520,9 +505,9 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         return actions;
     }
 
-    // Each pair once, from its fiber first in the order of the bins, where
-    // either is wanted; a pair across processors where its ids' parity
-    // gives it to this one (the lower processor for an even sum)
+    // Each pair once, from the wanted fibers: from the first in the order
+    // of the bins where both are; a pair across processors where its ids'
+    // parity gives it to this one (the lower processor for an even sum)
     const std::size_t N = fibers_.size();
     std::vector<char> wanted(N, 0);
     for (const int id : ids)
@@ -542,55 +527,47 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     }
     const auto evaluatedHere = [&](const std::size_t i, const std::size_t j)
     {
-        if (!shared || wanted[i] == wanted[j])
+        if (wanted[j])
         {
-            return bool(wanted[i] || wanted[j]);
+            return i < j;
         }
-        const int other = wanted[i] ? processor_[j] : processor_[i];
+        if (!shared)
+        {
+            return true;
+        }
         const bool even = (fibers_[i].id + fibers_[j].id) % 2 == 0;
-        return even == (me_ < other);
+        return even == (me_ < processor_[j]);
     };
     std::vector<poleAction> all(N, poleAction::zero());
     std::vector<char> reacted(N, 0);
-    for (std::size_t i = 0; i < N; ++i)
+    for (const int id : ids)
     {
+        const std::size_t i = indexOf_.at(id);
         const magneticFiber& f = fibers_[i];
         const auto poles = magneticCharges::poles
         (
             f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
         );
-        // Another processor's fiber pairs only with this one's
-        const bool other = shared && !wanted[i];
         bins_->forBinsAround
         (
             f.centre, binReach,
             [&](const std::size_t bin, const vector3& shift)
             {
                 const vector3 offset(shift - f.centre);
-                const std::size_t end =
-                    other ? mineEnd_[bin] : binStart_[bin + 1];
-                for
-                (
-                    std::size_t j = std::max(binStart_[bin], i + 1);
-                    j < end;
-                    ++j
-                )
+                const std::size_t end = binStart_[bin + 1];
+                for (std::size_t j = binStart_[bin]; j < end; ++j)
                 {
-                    if (evaluatedHere(i, j))
+                    if (j != i && evaluatedHere(i, j))
                     {
-                        // The evaluations go to the fiber asked for
-                        const long before = all[i].evaluations;
+                        // The reaction where the partner's action is
+                        // wanted, here or on its processor
+                        const bool react = wanted[j] || shared;
                         addPartner
                         (
                             f, poles, j, fibers_[j].centre + offset, range,
-                            all[i], &all[j]
+                            all[i], react ? &all[j] : nullptr
                         );
-                        if (!wanted[i])
-                        {
-                            all[j].evaluations += all[i].evaluations - before;
-                            all[i].evaluations = before;
-                        }
-                        reacted[wanted[i] ? j : i] = 1;
+                        reacted[j] = reacted[j] || react;
                     }
                 }
             }

@@ -194,11 +194,9 @@ class periodicPoleSum
         std::unordered_map<int, std::size_t> indexOf_;
 
         //- Cell list over the fibers, for a cut-off below half the box:
-        //  the fibers of bin b from binStart_[b] to binStart_[b + 1], this
-        //  processor's first, up to mineEnd_[b]
+        //  the fibers of bin b from binStart_[b] to binStart_[b + 1]
         std::unique_ptr<periodicBins> bins_;
         std::vector<std::size_t> binStart_;
-        std::vector<std::size_t> mineEnd_;
 
         //- The bins' smallest size asked for when they were made
         double binSize_;
@@ -346,9 +344,9 @@ public:
         ) const;
 
         //- The same for the fibers of the given ids, in their order: each
-        //  pair summed once (both actions from one evaluation) where the
-        //  cell list serves the range and at least half the fibers are
-        //  asked for, else fiber by fiber
+        //  pair of two of them summed once (both actions from one
+        //  evaluation) where the cell list serves the range, else fiber by
+        //  fiber
         std::vector<poleAction> actionsOn
         (
             const std::vector<int>& ids,
