@@ -354,7 +354,7 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
     // One evaluation per pair gives both fibers' actions: the reaction of
     // a partner's translated images from the other wall, of its mirrored
     // images reflected; with and without a range's inner bound, for all
-    // fibers and for two thirds of them, at 1 and 2 reflections
+    // fibers, two thirds and a fifth of them, at 1 and 2 reflections
     const Vector3d L(1e-3, 1e-3, 1e-3);
     const std::vector<magneticFiber> fibers = randomFibers(60, L, 7, false);
     for (const int reflections : {1, 2})
@@ -364,12 +364,17 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
         sum.setFibers(fibers);
         for (const pairRange range : {pairRange{0, 3e-4}, {1.5e-4, 3e-4}})
         {
-            for (const int every : {1, 3})
+            for (const int every : {1, 3, 5})
             {
                 std::vector<int> ids;
                 for (const magneticFiber& f : fibers)
                 {
-                    if (f.id % 3 != 0 || every == 1)
+                    if
+                    (
+                        every == 1
+                     || (every == 3 && f.id % 3 != 0)
+                     || (every == 5 && f.id % 5 == 0)
+                    )
                     {
                         ids.push_back(f.id);
                     }
@@ -384,11 +389,9 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
                     evaluations += b.evaluations;
                     fiberByFiber += a.evaluations;
                 }
-                // Half the pair evaluations, where every fiber is asked for
-                if (every == 1)
-                {
-                    EXPECT_LT(evaluations, 0.6*fiberByFiber);
-                }
+                // Half the pair evaluations, where every fiber is asked
+                // for; fewer for a subset, whose pairs are summed once too
+                EXPECT_LT(evaluations, (every == 1 ? 0.6 : 1)*fiberByFiber);
             }
         }
     }
