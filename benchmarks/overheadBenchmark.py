@@ -11,16 +11,16 @@ over the rounds) and the ratios to pimpleFoam.
 
 Wall-clock rounds spread by more than the differences on this machine.
 With --instructions the three run under valgrind's callgrind instead,
-which counts the instructions executed: the same count for the same
-binary and input, whatever else the machine does. Each runs N and 2 N
-steps; the difference over N is the instructions per step, without the
-start-up. fiberFoam without a cloud and with a cloud of no fibers are
+which counts the instructions executed (to within 0.1 % from run to
+run, whatever else the machine does). Each runs N and 2 N steps (N = 3
+unless --steps says otherwise); the difference over N is the
+instructions per step, without the start-up. fiberFoam without a cloud and with a cloud of no fibers are
 the same binary, so their difference is the cloud's own work.
 
 A benchmark, not a test: it prints figures and passes no verdict.
 
 Usage: benchmarks/overheadBenchmark.py [--cells 32] [--steps 30]
-           [--rounds 3] [--instructions [--steps 3]]
+           [--rounds 3] [--instructions]
 """
 
 import argparse
@@ -106,14 +106,16 @@ def count_instructions(cells, steps):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--cells", type=int, default=32)
-    parser.add_argument("--steps", type=int, default=30)
+    parser.add_argument("--steps", type=int,
+                        help="steps per run (30; 3 with --instructions)")
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--instructions", action="store_true",
                         help="count instructions under callgrind")
     args = parser.parse_args()
     if args.instructions:
-        count_instructions(args.cells, args.steps)
+        count_instructions(args.cells, args.steps or 3)
         return 0
+    args.steps = args.steps or 30
     times = {name: [] for name in RUNS}
     for _ in range(args.rounds):
         for k, (name, (solver, without_cloud)) in enumerate(RUNS.items()):

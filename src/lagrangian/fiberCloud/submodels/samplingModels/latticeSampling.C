@@ -11,7 +11,6 @@ License
 #include "fiberCloud.H"
 #include "eigenConversion.H"
 #include "fvcGrad.H"
-#include "Tuple2.H"
 #include "dictionaryKeys.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -51,33 +50,28 @@ Foam::samplingModels::latticeSampling::latticeSampling
     kernel_(cloud.box().kernel()),
     mapped_(cloud.box().owners().size()),
     timeIndex_(-1),
-    asked_(Pstream::nProcs())
+    asked_(Pstream::nProcs()),
+    asking_(Pstream::nProcs())
 {
     warnUnknownKeys(dict, {"type"});
 
-    // Ask each processor once for the cells of it this one maps, with the
-    // offset to file its values under
+    // Ask each processor once for its cells this one maps
     const latticeOwners& owners = cloud.box().owners();
-    List<DynamicList<labelPair>> asking(Pstream::nProcs());
+    List<DynamicList<label>> cells(Pstream::nProcs());
     forAll(owners.procs(), o)
     {
         const label proci = owners.procs()[o];
         if (proci >= 0 && proci != Pstream::myProcNo())
         {
-            asking[proci].append(labelPair(o, owners.cells()[o]));
+            asking_[proci].append(o);
+            cells[proci].append(owners.cells()[o]);
         }
     }
-    if (Pstream::parRun())
+    labelList from;
+    const labelList questions(cloud.halo().sendEach(cells, &from));
+    forAll(questions, i)
     {
-        labelList from;
-        const List<labelPair> questions
-        (
-            cloud.halo().sendEach(asking, &from)
-        );
-        forAll(questions, i)
-        {
-            asked_[from[i]].append(questions[i]);
-        }
+        asked_[from[i]].append(questions[i]);
     }
 }
 
@@ -117,30 +111,24 @@ void Foam::samplingModels::latticeSampling::update(const volVectorField& U)
     {
         return;
     }
-    List<DynamicList<Tuple2<label, FixedList<scalar, 12>>>> answers
-    (
-        Pstream::nProcs()
-    );
+    // The answers come by processor, each in the order it was asked
+    List<DynamicList<FixedList<scalar, 12>>> answers(Pstream::nProcs());
     forAll(asked_, proci)
     {
-        for (const labelPair& cell : asked_[proci])
+        for (const label celli : asked_[proci])
         {
-            answers[proci].append
-            (
-                Tuple2<label, FixedList<scalar, 12>>
-                (
-                    cell.first(), local[cell.second()]
-                )
-            );
+            answers[proci].append(local[celli]);
         }
     }
-    for
+    labelList from;
+    const List<FixedList<scalar, 12>> values
     (
-        const Tuple2<label, FixedList<scalar, 12>>& answer
-      : cloud_.halo().sendEach(answers)
-    )
+        cloud_.halo().sendEach(answers, &from)
+    );
+    labelList next(Pstream::nProcs(), 0);
+    forAll(values, i)
     {
-        mapped_[answer.first()] = answer.second();
+        mapped_[asking_[from[i]][next[from[i]]++]] = values[i];
     }
 }
 

@@ -13,11 +13,12 @@ Description
     weights (cloud-in-cell over the cell centres, linear extrapolation next
     to the walls): u and fvc::grad(U) at a fiber centre are the weighted
     sums of the 8 cells around it. Exact for linear fields, the adjoint of
-    the two-way deposition, and bit-identical in serial and parallel: once a
-    fluid step each processor fetches the values of every lattice cell it
-    maps (latticeOwners: its own and a halo as wide as the stencil) from
-    the processors owning them, and samples at the sub-steps without
-    exchanging.
+    the two-way deposition, and for the same fluid field the same to the
+    last bit in serial and parallel: once a fluid step each processor
+    fetches the values of every lattice cell it maps (latticeOwners: its
+    own and a halo of 1 + ceil(D/h) cells around them, which holds every
+    stencil) from the processors owning them, and samples at the sub-steps
+    without exchanging.
 
     \verbatim
         sampling
@@ -36,7 +37,6 @@ SourceFiles
 
 #include "samplingModel.H"
 #include "boxKernel.H"
-#include "HashTable.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,9 +65,13 @@ class latticeSampling
         //  cloud's sub-steps)
         label timeIndex_;
 
-        //- Per processor: the cells it maps that this processor owns, as
-        //  (offset in its block, local cell here)
-        List<DynamicList<labelPair>> asked_;
+        //- Per processor: the local cells here of the cells it maps that
+        //  this processor owns, in the order it asked for them
+        List<DynamicList<label>> asked_;
+
+        //- Per processor: the offsets in this processor's block of the
+        //  cells it owns that this one maps, in the order they were asked
+        List<DynamicList<label>> asking_;
 
 
     // Private Member Functions
