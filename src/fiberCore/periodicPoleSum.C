@@ -512,7 +512,16 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     std::vector<char> wanted(N, 0);
     for (const int id : ids)
     {
-        wanted[indexOf_.at(id)] = 1;
+        char& w = wanted[indexOf_.at(id)];
+        if (w)
+        {
+            throw std::invalid_argument
+            (
+                "periodicPoleSum: fiber " + std::to_string(id)
+              + " asked for twice"
+            );
+        }
+        w = 1;
     }
     for (std::size_t j = 0; shared && j < N; ++j)
     {
@@ -529,6 +538,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     {
         if (wanted[j])
         {
+            // Not itself either
             return i < j;
         }
         if (!shared)
@@ -557,7 +567,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
                 const std::size_t end = binStart_[bin + 1];
                 for (std::size_t j = binStart_[bin]; j < end; ++j)
                 {
-                    if (j != i && evaluatedHere(i, j))
+                    if (evaluatedHere(i, j))
                     {
                         // The reaction where the partner's action is
                         // wanted, here or on its processor

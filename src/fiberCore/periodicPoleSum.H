@@ -343,10 +343,10 @@ public:
             const pairRange& range
         ) const;
 
-        //- The same for the fibers of the given ids, in their order: each
-        //  pair of two of them summed once (both actions from one
-        //  evaluation) where the cell list serves the range, else fiber by
-        //  fiber
+        //- The same for the fibers of the given (distinct) ids, in their
+        //  order: each pair of two of them summed once (both actions from
+        //  one evaluation) where the cell list serves the range, else fiber
+        //  by fiber
         std::vector<poleAction> actionsOn
         (
             const std::vector<int>& ids,

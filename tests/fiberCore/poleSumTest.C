@@ -395,6 +395,14 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
             }
         }
     }
+
+    // A fiber asked for twice is refused, not summed twice
+    periodicPoleSum sum(settings(0, true, 1, 3e-4), Vector3d::Zero(), L);
+    sum.setFibers(fibers);
+    EXPECT_THROW
+    (
+        sum.actionsOn({3, 3, 5}, pairRange{0, 3e-4}), std::invalid_argument
+    );
 }
 
 TEST(periodicPoleSum, pairsAcrossProcessorsAreEvaluatedOnce)
