@@ -201,10 +201,11 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     stepLimit_ = GREAT;
     // Contacts within a roughness of the normal law's reach count for the
     // step limit; a lone contact's limit holds where one may form within
-    // the fluid step at the bodies' present speeds, or at the speed the
-    // body force drives them to (fibers that start at rest and settle),
-    // or at the walls' shear rate across the fiber and turning it (fibers
-    // that start at rest in the shear)
+    // the fluid step at the bodies' present speeds (two bodies': their
+    // relative speed), or at the speed the body force drives them to
+    // (fibers that start at rest and settle), or at the walls' shear rate
+    // across the fiber and turning it (fibers that start at rest in the
+    // shear)
     const scalar engaged = 2*parameters_.roughness;
     const scalar dt = cloud_.mesh().time().deltaTValue();
     const fiberCore::vector3 along(0, 0, 1);
@@ -214,28 +215,67 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
        .translation(along)*along
     );
     const scalar shearRate = cloud_.shearRate();
+    auto halfTurn = [&](const fiberCore::bodyState& b)
+    {
+        return 0.5*(b.length + b.diameter)*max(b.omega.norm(), shearRate);
+    };
+    // How far a body may close on a wall within the step, and two bodies
+    // on each other: by their relative velocity, which in a sheared pack
+    // is far below the speeds themselves
     auto closing = [&](const fiberCore::bodyState& b)
+    {
+        return dt*(max(b.v.norm(), settling) + halfTurn(b));
+    };
+    auto pairClosing = [&]
+    (
+        const fiberCore::bodyState& a, const fiberCore::bodyState& b
+    )
     {
         return dt*
         (
-            max(b.v.norm(), settling)
-          + 0.5*(b.length + b.diameter)*max(b.omega.norm(), shearRate)
+            max((a.v - b.v).norm(), settling) + halfTurn(a) + halfTurn(b)
         );
     };
     // The neighbours within the contacts' range, or within the closing
-    // distances of the fastest pair, whichever is farther
+    // distance of any pair, whichever is farther. Two bodies' relative
+    // speed is bounded by their speeds, or by their speeds relative to
+    // the walls' Couette flow u_w and u_w's difference between them
+    // (at most the walls' shear G times their distance r):
+    // r < l + D + roughness + dt (2 slip + settling + 2 turn) + G dt r
+    const FixedList<vector, 2>& walls = cloud_.wallVelocities();
+    const scalar G = mag(walls[1] - walls[0])/cloud_.box().L().z();
     const label nLocal = mine.size();
-    scalar fastest = 0;
+    scalar fastest = 0, slip = 0, turn = 0;
     for (const fiberRecord& r : mine)
     {
-        fastest = max(fastest, closing(r.body()));
+        const fiberCore::bodyState b(r.body());
+        const scalar z =
+            (b.centre(2) - cloud_.box().zMin())/cloud_.box().L().z();
+        fastest = max(fastest, closing(b));
+        slip = max(slip, mag(r.U - ((1 - z)*walls[0] + z*walls[1])));
+        turn = max(turn, halfTurn(b));
     }
     reduce(fastest, maxOp<scalar>());
-    const scalar reach = l + D + max
-    (
-        max(parameters_.outerGap, parameters_.roughness),
-        parameters_.roughness + 2*fastest
-    );
+    reduce(slip, maxOp<scalar>());
+    reduce(turn, maxOp<scalar>());
+    const scalar range = max(parameters_.outerGap, parameters_.roughness);
+    const scalar always = l + D + max(range, engaged);
+    scalar reach = max(always, l + D + parameters_.roughness + 2*fastest);
+    if (G*dt < 1)
+    {
+        reach = min
+        (
+            reach,
+            max
+            (
+                always,
+                (
+                    l + D + parameters_.roughness
+                  + dt*(2*slip + settling + 2*turn)
+                )/(1 - G*dt)
+            )
+        );
+    }
     states_.clear();
     ids_.clear();
     for
@@ -265,7 +305,6 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     }
 
     contactsNear_ = false;
-    const scalar range = max(parameters_.outerGap, parameters_.roughness);
     const scalar lone = fiberCore::loneContactStepLimit
     (
         shape_, cloud_.fluidViscosity(), stiffness(), cloud_.particleInertia()
@@ -307,8 +346,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
                 farthest >= max(range, engaged)
              && (
                     mayForm
-                 || farthest >= parameters_.roughness + closing(i)
-                      + closing(j)
+                 || farthest >= parameters_.roughness + pairClosing(i, j)
                 )
             )
             {
@@ -328,7 +366,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             }
             // Pairs within lubrication's reach are near contact too
             mayForm = mayForm || gap < range
-             || gap < parameters_.roughness + closing(i) + closing(j);
+             || gap < parameters_.roughness + pairClosing(i, j);
             if (gap < engaged && closest.g.norm() > 0)
             {
                 contacts.push_back
