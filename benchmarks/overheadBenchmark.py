@@ -14,8 +14,9 @@ With --instructions the three run under valgrind's callgrind instead,
 which counts the instructions executed (to within 0.1 % from run to
 run, whatever else the machine does). Each runs N and 2 N steps (N = 3
 unless --steps says otherwise); the difference over N is the
-instructions per step, without the start-up. fiberFoam without a cloud and with a cloud of no fibers are
-the same binary, so their difference is the cloud's own work.
+instructions per step, without the start-up. fiberFoam without a cloud
+and with a cloud of no fibers are the same binary, so their difference
+is the cloud's own work.
 
 A benchmark, not a test: it prints figures and passes no verdict.
 

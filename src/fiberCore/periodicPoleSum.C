@@ -538,7 +538,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     {
         if (wanted[j])
         {
-            // Not itself either
+            // From the first of the two in the bins' order, never itself
             return i < j;
         }
         if (!shared)
@@ -577,7 +577,10 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
                             f, poles, j, fibers_[j].centre + offset, range,
                             all[i], react ? &all[j] : nullptr
                         );
-                        reacted[j] = reacted[j] || react;
+                        if (react)
+                        {
+                            reacted[j] = 1;
+                        }
                     }
                 }
             }

@@ -74,7 +74,6 @@ template<>
 struct is_contiguous<fiberRecord> : std::true_type {};
 
 
-
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
