@@ -25,7 +25,7 @@
      now takes at least a resting fiber's own load, but not the weight of
      the fibers above it.)
   4. A sheared pack at 1 % (subStepFibers needing against all): under half
-     the fibers take the sub-steps (measured 24 %), and every position
+     the fibers take the sub-steps (measured 19 %), and every position
      stays within 1e-3 of the largest displacement of the path where all
      fibers take them (measured 1.1e-5; sub-steps 0.8 times as long move
      them by 7e-4; before pairs within lubrication's reach took the

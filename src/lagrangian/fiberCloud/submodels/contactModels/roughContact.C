@@ -241,7 +241,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     // speed is bounded by their speeds, or by their speeds relative to
     // the walls' Couette flow u_w and u_w's difference between them
     // (at most the walls' shear G times their distance r):
-    // r < l + D + roughness + dt (2 slip + settling + 2 turn) + G dt r
+    // r < l + D + range + dt (2 slip + settling + 2 turn) + G dt r
     const FixedList<vector, 2>& walls = cloud_.wallVelocities();
     const scalar G = mag(walls[1] - walls[0])/cloud_.box().L().z();
     const label nLocal = mine.size();
@@ -260,7 +260,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     reduce(turn, maxOp<scalar>());
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
     const scalar always = l + D + max(range, engaged);
-    scalar reach = max(always, l + D + parameters_.roughness + 2*fastest);
+    scalar reach = max(always, l + D + range + 2*fastest);
     if (G*dt < 1)
     {
         reach = min
@@ -270,8 +270,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             (
                 always,
                 (
-                    l + D + parameters_.roughness
-                  + dt*(2*slip + settling + 2*turn)
+                    l + D + range + dt*(2*slip + settling + 2*turn)
                 )/(1 - G*dt)
             )
         );
@@ -346,7 +345,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
                 farthest >= max(range, engaged)
              && (
                     mayForm
-                 || farthest >= parameters_.roughness + pairClosing(i, j)
+                 || farthest >= range + pairClosing(i, j)
                 )
             )
             {
@@ -364,9 +363,9 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
                 smallestGap_ = min(smallestGap_, gap/i.diameter);
                 touching_ += gap < parameters_.roughness;
             }
-            // Pairs within lubrication's reach are near contact too
-            mayForm = mayForm || gap < range
-             || gap < parameters_.roughness + pairClosing(i, j);
+            // Pairs that may come within lubrication's reach are near
+            // contact too
+            mayForm = mayForm || gap < range + pairClosing(i, j);
             if (gap < engaged && closest.g.norm() > 0)
             {
                 contacts.push_back
