@@ -87,6 +87,15 @@ public:
         //- The number of bins
         std::size_t size() const { return bins_.size(); }
 
+        //- The ids in a bin (as binOf gives it)
+        const std::vector<int>& bin(const std::size_t i) const
+        {
+            return bins_[i];
+        }
+
+        //- The narrowest bin's width
+        double smallestBinSize() const { return binSize_.minCoeff(); }
+
         //- Visit the bins within reach bins of p's in each direction:
         //  visit(bin, shift), a bin (as binOf gives it) and the periodic
         //  shift that brings its points next to p. A bin is visited once

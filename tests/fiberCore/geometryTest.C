@@ -3,6 +3,7 @@
 
 #include "boxKernel.H"
 #include "periodicBins.H"
+#include "reachSearch.H"
 #include "segmentDistance.H"
 #include "torquePair.H"
 #include "stressletDipoles.H"
@@ -256,6 +257,73 @@ TEST(periodicBins, findsEveryPointWithinTheBinSizeAcrossPeriodicFaces)
             }
         }
     }
+}
+
+// Points with their own reaches, a tenth of them reaching 1.5 to 6 times
+// as far as the rest, and a few wanted: every pair within
+// max(floor, base + e_i + e_j) is listed for each wanted point once, and
+// the far-reaching points leave the typical points' lists as short as
+// without them
+TEST(reachSearch, findsEveryPairWithinItsOwnReachOnce)
+{
+    const Vector3d L(1.0, 0.8, 0.5);
+    const double floor = 0.06, base = 0.04;
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vector3d> points;
+    std::vector<double> reaches, typicalOnly;
+    std::vector<bool> wanted;
+    for (int i = 0; i < 4000; ++i)
+    {
+        points.emplace_back(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
+        typicalOnly.push_back(0.01*u(gen));
+        reaches.push_back
+        (
+            i % 10 == 3 ? 0.015 + 0.045*u(gen) : typicalOnly.back()
+        );
+        wanted.push_back(i % 3 == 0);
+    }
+    const reachSearch search
+    (
+        Vector3d::Zero(), L, {true, true, false}, floor, base, points,
+        reaches, wanted
+    );
+    const reachSearch typical
+    (
+        Vector3d::Zero(), L, {true, true, false}, floor, base, points,
+        typicalOnly, wanted
+    );
+    std::size_t listed = 0, listedTypical = 0, farPairs = 0;
+    for (int i = 0; i < int(points.size()); ++i)
+    {
+        if (!wanted[i])
+        {
+            continue;
+        }
+        std::vector<int> found = search.candidates(i);
+        listed += found.size();
+        listedTypical += typical.candidates(i).size();
+        std::sort(found.begin(), found.end());
+        EXPECT_TRUE(std::adjacent_find(found.begin(), found.end())
+                 == found.end()) << "a point listed twice for " << i;
+        EXPECT_FALSE(std::binary_search(found.begin(), found.end(), i));
+        for (int j = 0; j < int(points.size()); ++j)
+        {
+            const double r =
+                search.minimumImage(points[j] - points[i]).norm();
+            if (j != i && r < std::max(floor, base + reaches[i] + reaches[j]))
+            {
+                EXPECT_TRUE(std::binary_search(found.begin(), found.end(), j))
+                    << "point " << j << " at " << r << " from " << i;
+                farPairs += search.far(i) || search.far(j);
+            }
+        }
+    }
+    EXPECT_GT(farPairs, 100u);
+    // The bins are those of the typical reaches: the lists grow by about
+    // the pairs with a far-reaching point, not by the (6 times as wide)
+    // farthest reach
+    EXPECT_LT(listed, listedTypical + 2*farPairs);
 }
 
 TEST(periodicBins, minimumImage)

@@ -59,6 +59,8 @@ Foam::contactModels::roughContact::roughContact
     parameters_(),
     referenceVelocity_(dict.getOrDefault<scalar>("referenceVelocity", 0)),
     forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
+    searchRadius_(0),
+    nFarReaching_(0),
     touching_(0),
     smallestGap_(GREAT),
     mostContacts_(0),
@@ -236,51 +238,64 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             max((a.v - b.v).norm(), settling) + halfTurn(a) + halfTurn(b)
         );
     };
-    // The neighbours within the contacts' range, or within the closing
-    // distance of any pair, whichever is farther. Two bodies' relative
-    // speed is bounded by their speeds, or by their speeds relative to
-    // the walls' Couette flow u_w and u_w's difference between them
-    // (at most the walls' shear G times their distance r):
-    // r < l + D + range + dt (2 slip + settling + 2 turn) + G dt r
+    // Each fiber's reach e, so that a pair may come within range within
+    // the step only where its centres are within base + e_a + e_b: by the
+    // speeds, pairClosing(a, b) <= closing(a) + closing(b); or by the
+    // slips from the walls' Couette flow u_w, as two bodies' relative
+    // speed is at most their slips plus u_w's difference between them, at
+    // most the walls' shear G times their distance r:
+    // r < l + D + range + dt (slip_a + slip_b + settling + turn_a + turn_b)
+    //   + G dt r.
+    // The bound with the shorter mean search is taken
     const FixedList<vector, 2>& walls = cloud_.wallVelocities();
     const scalar G = mag(walls[1] - walls[0])/cloud_.box().L().z();
+    const scalar range = max(parameters_.outerGap, parameters_.roughness);
+    const scalar always = l + D + max(range, engaged);
+    const scalar sheared = G*dt < 1 ? 1/(1 - G*dt) : 0;
+    auto slipReach = [&](const fiberCore::bodyState& b)
+    {
+        const scalar z =
+            (b.centre(2) - cloud_.box().zMin())/cloud_.box().L().z();
+        const fiberCore::vector3 u
+        (
+            toEigen((1 - z)*walls[0] + z*walls[1])
+        );
+        return sheared*dt*((b.v - u).norm() + 0.5*settling + halfTurn(b));
+    };
     const label nLocal = mine.size();
-    scalar fastest = 0, slip = 0, turn = 0;
+    const scalar n = max(returnReduce(nLocal, sumOp<label>()), 1);
+    scalar sumClosing = 0, sumSlip = 0;
     for (const fiberRecord& r : mine)
     {
         const fiberCore::bodyState b(r.body());
-        const scalar z =
-            (b.centre(2) - cloud_.box().zMin())/cloud_.box().L().z();
-        fastest = max(fastest, closing(b));
-        slip = max(slip, mag(r.U - ((1 - z)*walls[0] + z*walls[1])));
-        turn = max(turn, halfTurn(b));
+        sumClosing += closing(b);
+        sumSlip += slipReach(b);
     }
-    reduce(fastest, maxOp<scalar>());
-    reduce(slip, maxOp<scalar>());
-    reduce(turn, maxOp<scalar>());
-    const scalar range = max(parameters_.outerGap, parameters_.roughness);
-    const scalar always = l + D + max(range, engaged);
-    scalar reach = max(always, l + D + range + 2*fastest);
-    if (G*dt < 1)
+    reduce(sumClosing, sumOp<scalar>());
+    reduce(sumSlip, sumOp<scalar>());
+    const bool bySlip =
+        sheared > 0
+     && sheared*(l + D + range) + 2*sumSlip/n
+      < l + D + range + 2*sumClosing/n;
+    const scalar base = (bySlip ? sheared : 1)*(l + D + range);
+    auto reachOf = [&](const fiberCore::bodyState& b)
     {
-        reach = min
-        (
-            reach,
-            max
-            (
-                always,
-                (
-                    l + D + range + dt*(2*slip + settling + 2*turn)
-                )/(1 - G*dt)
-            )
-        );
+        return bySlip ? slipReach(b) : closing(b);
+    };
+    scalar farthest = 0;
+    for (const fiberRecord& r : mine)
+    {
+        farthest = max(farthest, reachOf(r.body()));
     }
+    searchRadius_ =
+        max(always, base + 2*returnReduce(farthest, maxOp<scalar>()));
+
     states_.clear();
     ids_.clear();
     for
     (
         const List<fiberRecord>& records
-      : {mine, cloud_.halo().exchange(mine, reach)}
+      : {mine, cloud_.halo().exchange(mine, searchRadius_)}
     )
     {
         for (const fiberRecord& r : records)
@@ -289,18 +304,27 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             ids_.push_back(r.id);
         }
     }
-
-    bins_.reset
-    (
-        new fiberCore::periodicBins
-        (
-            toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()), reach,
-            {true, true, false}
-        )
-    );
+    std::vector<Eigen::Vector3d> centres;
+    std::vector<double> reaches;
+    std::vector<bool> wantedPoints(states_.size(), false);
     for (std::size_t k = 0; k < states_.size(); ++k)
     {
-        bins_->insert(k, states_[k].centre);
+        centres.push_back(states_[k].centre);
+        reaches.push_back(reachOf(states_[k]));
+        wantedPoints[k] = label(k) < nLocal && wanted[k];
+    }
+    search_.reset
+    (
+        new fiberCore::reachSearch
+        (
+            toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()),
+            {true, true, false}, always, base, centres, reaches, wantedPoints
+        )
+    );
+    nFarReaching_ = 0;
+    for (label k = 0; k < nLocal; ++k)
+    {
+        nFarReaching_ += search_->far(k);
     }
 
     contactsNear_ = false;
@@ -322,7 +346,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         bool mayForm = false;
         std::vector<label>& list = near_(ids_[k]);
         std::vector<fiberCore::contactPoint> contacts;
-        for (const int m : bins_->neighbours(i.centre))
+        for (const int m : search_->candidates(k))
         {
             if (ids_[m] == ids_[k])
             {
@@ -331,7 +355,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             const fiberCore::bodyState& j = states_[m];
             const Eigen::Vector3d cj
             (
-                i.centre + bins_->minimumImage(j.centre - i.centre)
+                i.centre + search_->minimumImage(j.centre - i.centre)
             );
             // The surfaces are no nearer than the centres less the half
             // lengths and radii: past the range, and past the closing
@@ -425,7 +449,7 @@ void Foam::contactModels::roughContact::addTo
     for (const label m : near_[p.id()])
     {
         fiberCore::bodyState j = states_[m];
-        j.centre = i.centre + bins_->minimumImage(j.centre - i.centre);
+        j.centre = i.centre + search_->minimumImage(j.centre - i.centre);
         records_.push_back
         (
             fiberCore::addFiberContact
@@ -485,13 +509,15 @@ Foam::contactAction Foam::contactModels::roughContact::action
 
 void Foam::contactModels::roughContact::report() const
 {
-    const scalar D = cloud_.fiberDiameter();
+    const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     const scalar smallestGap = returnReduce(smallestGap_, minOp<scalar>());
     Info<< "contact: F_c " << parameters_.forceScale << " N, "
         << returnReduce(touching_, sumOp<label>())/2 << " touching pairs,"
         << " smallest gap/D " << smallestGap << " (roughness/D "
         << parameters_.roughness/D << "), at most " << mostContacts_
-        << " contacts on a fiber" << endl;
+        << " contacts on a fiber; search out to " << searchRadius_/l
+        << " l, beyond its bins for "
+        << returnReduce(nFarReaching_, sumOp<label>()) << " fibers" << endl;
 
     // Overlaps beyond the roughness: the contacts carry more than F_c (a
     // pile's weight, a chain's pull); warned again where they grow by half

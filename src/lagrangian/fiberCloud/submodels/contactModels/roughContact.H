@@ -25,10 +25,11 @@ Description
     by the previous step's, floored at 1e-3 of the reference velocity;
     paper by w* (-mu |F_n| (I - nn).dv/w*).
 
-    Neighbours: a cell list (bins at least l + D + outerGap wide) over the
-    local fibers and the halo (processorHalo) of the other processors'
-    fibers that can touch them, with periodic images across the cyclic
-    faces.
+    Neighbours: the pairs that may come within range within the fluid
+    step, each fiber reaching by its own speed and turn
+    (fiberCore::reachSearch), over the local fibers and the halo
+    (processorHalo) of the other processors' fibers that can touch them,
+    with periodic images across the cyclic faces.
 
     The normal law's linear branch has stiffness k = F_c/(2 delta); explicit
     in the positions, it is stable (damped) only below the step of
@@ -61,7 +62,7 @@ SourceFiles
 
 #include "contactModel.H"
 #include "fiberContact.H"
-#include "periodicBins.H"
+#include "reachSearch.H"
 #include "boundBox.H"
 #include "Enum.H"
 #include "HashTable.H"
@@ -101,8 +102,14 @@ class roughContact
         std::vector<fiberCore::bodyState> states_;
         std::vector<label> ids_;
 
-        //- Periodic separations of the fibers
-        autoPtr<fiberCore::periodicBins> bins_;
+        //- The pairs of states that may come within range in the step,
+        //  and their periodic separations
+        autoPtr<fiberCore::reachSearch> search_;
+
+        //- The widest search of the step [m] (the halo's width), and the
+        //  fibers that searched beyond the bins' neighbours
+        scalar searchRadius_;
+        label nFarReaching_;
 
         //- Per local fiber (by id): the states within contact range
         HashTable<std::vector<label>, label, Hash<label>> near_;

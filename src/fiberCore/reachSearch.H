@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam | particle-level simulation of magnetorheological fiber suspensions
+-------------------------------------------------------------------------------
+License
+    This file is part of fiberFoam, distributed under the GNU General Public
+    License version 3 or later, as OpenFOAM is (see LICENSE).
+
+Class
+    fiberCore::reachSearch
+
+Description
+    The pairs of points within reach of each other, each point i with its
+    own reach e_i: a pair is within reach where its periodic separation is
+    below max(floor, base + e_i + e_j). A cell list (periodicBins) sized for
+    the pairs of points that reach no farther than the typical point (the
+    typicalQuantile of the reaches) finds those in the 27 bins around; each
+    point that reaches farther searches the bins around it as far as it
+    reaches, for the points it reaches and those that reach it. So a few
+    far-reaching points (a fast fiber, a spinning one) widen their own
+    search only, not every point's.
+
+    candidates(i) lists each point j != i within reach of i once (and,
+    from the bins, points farther off too: a superset).
+
+SourceFiles
+    reachSearch.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_reachSearch_H
+#define fiberCore_reachSearch_H
+
+#include "periodicBins.H"
+
+#include <vector>
+
+namespace fiberCore
+{
+
+class reachSearch
+{
+    // Private data
+
+        //- The points, each point's reach beyond the typical one
+        std::vector<Eigen::Vector3d> points_;
+        std::vector<bool> far_;
+
+        periodicBins bins_;
+
+        //- For each wanted point, the far-reaching points it is within reach
+        //  of; for a wanted far-reaching point, every point within reach
+        std::vector<std::vector<int>> reachedBy_;
+
+
+    // Private member functions
+
+        //- Bins for the points that reach no farther than the typical one
+        static periodicBins typicalBins
+        (
+            const Eigen::Vector3d& origin,
+            const Eigen::Vector3d& L,
+            const std::array<bool, 3>& periodic,
+            double floor,
+            double base,
+            const std::vector<double>& reaches
+        );
+
+
+public:
+
+    //- The quantile of the reaches that sets the bins
+    static constexpr double typicalQuantile = 0.9;
+
+
+    // Constructors
+
+        //- The points, their reaches, and which points want candidates
+        reachSearch
+        (
+            const Eigen::Vector3d& origin,
+            const Eigen::Vector3d& L,
+            const std::array<bool, 3>& periodic,
+            double floor,
+            double base,
+            const std::vector<Eigen::Vector3d>& points,
+            const std::vector<double>& reaches,
+            const std::vector<bool>& wanted
+        );
+
+
+    // Member functions
+
+        //- The points that may be within reach of wanted point i
+        std::vector<int> candidates(int i) const;
+
+        //- Separation d shifted by periods to the nearest image
+        Eigen::Vector3d minimumImage(const Eigen::Vector3d& d) const
+        {
+            return bins_.minimumImage(d);
+        }
+
+        //- Whether point i reaches beyond the bins' neighbours
+        bool far(const int i) const { return far_[i]; }
+};
+
+
+} // End namespace fiberCore
+
+#endif
+
+// ************************************************************************* //
