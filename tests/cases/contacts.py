@@ -30,6 +30,13 @@
      fibers take them (measured 1.1e-5; sub-steps 0.8 times as long move
      them by 7e-4; before pairs within lubrication's reach took the
      sub-steps, 4.7e-3).
+  5. The magnetic pack of 2. over 20 steps: the sub-steps are those of its
+     stiffest fibers (23), while each sub-stepping fiber solves at the
+     largest multiple of the sub-step within its own limit (12.6 times a
+     step on average); its positions stay within 5e-2 of the largest
+     displacement of the path where every fiber solves at every sub-step
+     (measured 1.9e-2; with the stiffest fibers' sub-steps for all that
+     take them, 1.3e-2), at 0.53 of its cloud's time.
 """
 
 import os
@@ -57,6 +64,12 @@ ALIGNMENT_RISE = (0.03, 0.12)
 # sub-steps for all, over the largest displacement
 SUB_STEP_END = 0.2
 SUB_STEP_DEPARTURE = 1e-3
+# The magnetic pack of 5. over its run: the share of the sub-steps at which
+# its sub-stepping fibers solve, and its departure from every fiber at
+# every sub-step, over the largest displacement (measured 0.53, 1.9e-2)
+OWN_MULTIPLES_END = 0.1
+OWN_MULTIPLES_SHARE = 0.75
+OWN_MULTIPLES_DEPARTURE = 5e-2
 CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
            "frictionLaw coulomb; lubrication %s; outerGap %g; "
            "referenceVelocity %g; }")
@@ -147,7 +160,8 @@ def pack(name, extra=()):
                      os.path.join(HERE, "runs", name), entries)
 
 
-def magnetic_pack():
+def magnetic_pack_case(name, extra=()):
+    """The dense magnetised pack of 2., at rest without gravity."""
     magnetic = ("{ type magneticCharges; H0 500; direction (0 0 1); "
                 "magnetisation { type saturating; susceptibility 1000; "
                 "saturation 1.7e6; } fieldTorque true; periodicShells 0; "
@@ -155,8 +169,8 @@ def magnetic_pack():
     contact = ("{ type roughContact; roughness 2.5e-7; friction 0.3; "
                "lubrication reynolds; outerGap 1e-6; referenceVelocity 1e-5;"
                " forceScaleFactor 4; }")
-    case = make_case(
-        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", "magPack"),
+    return make_case(
+        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
         [("caseParameters", n, 1.5e-4) for n in ("Lx", "Ly", "Lz")]
         + [("caseParameters", n, 3) for n in ("nx", "ny", "nz")]
         + [("caseParameters", "Uwall", 0),
@@ -170,8 +184,11 @@ def magnetic_pack():
            (PROPERTIES, "particleInertia", "false"),
            (PROPERTIES, "history/interval", 10),
            ("controlDict", "endTime", 0.5),
-           ("controlDict", "writeInterval", 0.25)])
-    run_solver(case)
+           ("controlDict", "writeInterval", 0.25)] + list(extra))
+
+
+def magnetic_pack():
+    case = run_solver(magnetic_pack_case("magPack"))
     gaps, counts, friction = smallest_gaps(
         os.path.join(case, "log.fiberFoam"))
     h = history(case)
@@ -256,9 +273,46 @@ def only_needing_sub_steps():
     return ok
 
 
+def own_multiples():
+    """The magnetic pack: each sub-stepping fiber at its own multiple of
+    the sub-step, against every fiber at every sub-step."""
+    histories, logs = [], []
+    for fibers in ("needing", "all"):
+        case = run_solver(magnetic_pack_case(f"ownMultiples_{fibers}", [
+            (PROPERTIES, "subStepFibers", fibers),
+            (PROPERTIES, "history/interval", 1),
+            ("controlDict", "endTime", OWN_MULTIPLES_END)]))
+        histories.append(history(case))
+        with open(os.path.join(case, "log.fiberFoam")) as f:
+            logs.append(f.read())
+    needing, every = histories
+    n = int(np.sum(every["t"] == every["t"][0]))
+
+    def positions(h, rows=slice(None)):
+        return np.column_stack([h[c][rows] for c in ("x", "y", "z")])
+
+    moved = np.linalg.norm(positions(every, slice(-n, None))
+                           - positions(every, slice(None, n)), axis=1).max()
+    departure = np.linalg.norm(positions(needing) - positions(every),
+                               axis=1).max()
+    # Sub-steps and the sub-stepping fibers' mean solves, each step
+    steps = [(int(k), float(m)) for k, m in re.findall(
+        r"(\d+) sub-steps, down to .*\(solving ([0-9.eE+-]+) times", logs[0])]
+    share = (sum(m for _, m in steps) / sum(k for k, _ in steps)
+             if steps else 1)
+    ok = (share < OWN_MULTIPLES_SHARE
+          and departure < OWN_MULTIPLES_DEPARTURE * moved)
+    print(f"own multiples of the sub-step: the sub-stepping fibers solve at "
+          f"{share:.2f} of the sub-steps (tolerance {OWN_MULTIPLES_SHARE:g}); "
+          f"positions within {departure / moved:.2e} of the largest "
+          f"displacement of the every-fiber path (tolerance "
+          f"{OWN_MULTIPLES_DEPARTURE:g}): {'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
     results = [collision(), magnetic_pack(), too_stiff(),
-               only_needing_sub_steps()]
+               only_needing_sub_steps(), own_multiples()]
     print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
     return 0 if all(results) else 1
 

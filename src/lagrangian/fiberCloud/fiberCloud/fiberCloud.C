@@ -16,6 +16,7 @@ License
 #include "fvmSup.H"
 #include "spheroidStresslet.H"
 #include "sceneEstimates.H"
+#include "subStepGrid.H"
 #include "dictionaryKeys.H"
 #include "submodelLaws.H"
 #include "logPrecision.H"
@@ -75,6 +76,12 @@ const Foam::scalar maxValidatedNumberDensity = 1;
 // inertia against the fluid's in the kernel (8 cells) went unstable at 0.9
 // (pulledFiber, 32^3) and ran at 0.03 (16^3)
 const Foam::scalar maxStableInertiaRatio = 0.1;
+
+// The sub-steps are made finer than the stiffest fiber asks, to a multiple
+// of the median sub-stepping fiber's count, where that saves this share of
+// the sub-stepping fibers' solves (a sub-step also moves every fiber, at
+// a small fraction of a solve's cost)
+const Foam::scalar finerSubStepsSaving = 0.25;
 
 } // End anonymous namespace
 
@@ -644,16 +651,35 @@ void Foam::fiberCloud::orderByCell()
 }
 
 
-Foam::label Foam::fiberCloud::selectSubStepping(const scalar dt)
+Foam::scalar Foam::fiberCloud::fiberStepLimit(const fiberParticle& p) const
+{
+    return
+        subStepFraction_*min(contact_->stepLimit(p), magnetic_->stepLimit(p));
+}
+
+
+Foam::label Foam::fiberCloud::selectSubStepping
+(
+    const scalar dt,
+    labelList& asking
+)
 {
     label n = 0;
+    asking = 0;
     for (fiberParticle& p : *this)
     {
-        const scalar limit =
-            min(contact_->stepLimit(p), magnetic_->stepLimit(p));
-        p.subStepping() = subStepFraction_*limit < dt*(1 - 1e-9);
-        n += p.subStepping();
+        const scalar limit = fiberStepLimit(p);
+        p.subStepping() = limit < dt*(1 - 1e-9);
+        p.nextSolve() = p.subStepping() ? 0 : dt;
+        if (p.subStepping())
+        {
+            ++n;
+            const scalar own = std::ceil(dt/limit - SMALL);
+            ++asking[label(min(own, scalar(asking.size() - 1)))];
+        }
     }
+    Pstream::listCombineGather(asking, plusEqOp<label>());
+    Pstream::listCombineScatter(asking);
     return n;
 }
 
@@ -969,11 +995,20 @@ void Foam::fiberCloud::evolve()
     const char* limitedBy = "";
     scalar sumSpeed = 0, maxSpin = 0, slip = 0, perpendicularSlip = 0;
     // Whether only the fibers that need them take the sub-steps after the
-    // first (their particles' subStepping()), and how many here
+    // first, each solving at its own limit's multiple of the sub-step (the
+    // particles' nextSolve(); subStepping() at the sub-steps they solve);
+    // how many here, and their solves
     bool selective = false;
-    label nSubStepping = 0;
+    label nSubStepping = 0, solves = 0;
     while (left > 0)
     {
+        if (selective)
+        {
+            for (fiberParticle& p : *this)
+            {
+                p.subStepping() = p.nextSolve() < done + 0.5*dtSub;
+            }
+        }
         times_.time
         (
             cloudTimes::magnetic,
@@ -1020,12 +1055,22 @@ void Foam::fiberCloud::evolve()
         const scalar limit = subStepFraction_*tightest.dt;
         if (!subSteps || limit < dtSub*(1 - 1e-9))
         {
-            left = max(label(std::ceil((dt - done)/limit - SMALL)), 1);
-            if (subSteps + left > maxSubCycles_)
+            // The steps the stiffest fiber needs; with the fibers at their
+            // own multiples of the sub-step, the sub-step is split into
+            // whole parts instead, which keep their solves (at most twice
+            // as many sub-steps, each fiber solving as its own limit asks)
+            const label needed =
+                max(label(std::ceil((dt - done)/limit - SMALL)), 1);
+            left =
+                selective
+              ? left*label(std::ceil(dtSub/limit - SMALL))
+              : needed;
+            if (subSteps + needed > maxSubCycles_)
             {
                 FatalErrorInFunction
                     << "the cloud needs a step below " << limit << " s, i.e. "
-                    << subSteps + left << " sub-steps of the fluid step " << dt
+                    << subSteps + needed << " sub-steps of the fluid step "
+                    << dt
                     << " s, more than maxSubCycles " << maxSubCycles_ << ": "
                     << tightest.advice;
                 if (subStepFraction_ < 1)
@@ -1046,18 +1091,26 @@ void Foam::fiberCloud::evolve()
          && subStepFibers_ == subStepSelection::needing
         )
         {
-            nSubStepping = selectSubStepping(dt);
+            labelList asking(left + 1);
+            nSubStepping = selectSubStepping(dt, asking);
             selective = true;
+            left = fiberCore::sharedSubSteps
+            (
+                std::vector<int>(asking.begin(), asking.end()), left,
+                maxSubCycles_, finerSubStepsSaving
+            );
+            dtSub = dt/left;
+            smallest = min(smallest, dtSub);
         }
         times_.time(cloudTimes::fiberSolves, [&]
         {
             sampling_->update(U_);
             for (fiberParticle& p : *this)
             {
-                // A free fiber solves once for the fluid step and moves on
-                // at those velocities through the sub-steps
-                const bool free = selective && !p.subStepping();
-                if (free && subSteps)
+                // A free fiber solves once for the fluid step, a sub-stepping
+                // one for its own multiple of the sub-step, and each moves
+                // on at those velocities until it solves again
+                if (selective && !p.subStepping() && subSteps)
                 {
                     p.axis() = toFoam
                     (
@@ -1068,7 +1121,28 @@ void Foam::fiberCloud::evolve()
                     );
                     continue;
                 }
-                const scalar dtSolve = free ? dt : dtSub;
+                scalar dtSolve = dtSub;
+                if (selective)
+                {
+                    dtSolve = dt;
+                    if (p.subStepping())
+                    {
+                        dtSolve = dtSub*min
+                        (
+                            max
+                            (
+                                std::floor
+                                (
+                                    fiberStepLimit(p)/dtSub*(1 + 1e-9)
+                                ),
+                                scalar(1)
+                            ),
+                            scalar(left)
+                        );
+                        p.nextSolve() = done + dtSolve;
+                        ++solves;
+                    }
+                }
                 // The kernels' errors (invalid shape, singular system) name
                 // the quantity; the fiber and the time are added here
                 try
@@ -1132,8 +1206,11 @@ void Foam::fiberCloud::evolve()
             << " s, for the " << limitedBy;
         if (selective)
         {
-            Info<< ", taken by " << returnReduce(nSubStepping, sumOp<label>())
-                << " of " << nFibers() << " fibers";
+            const label n = returnReduce(nSubStepping, sumOp<label>());
+            Info<< ", taken by " << n << " of " << nFibers() << " fibers"
+                << " (solving "
+                << scalar(returnReduce(solves, sumOp<label>()))/max(n, 1)
+                << " times each on average)";
             if (Pstream::parRun())
             {
                 Info<< " (at most "

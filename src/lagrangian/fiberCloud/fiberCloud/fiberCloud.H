@@ -234,9 +234,15 @@ private:
         //  together in memory for the sampling and the pair updates
         void orderByCell();
 
-        //- Mark as subStepping the fibers whose own step limits, at the
-        //  sub-step fraction, are below the fluid step dt; how many here
-        label selectSubStepping(const scalar dt);
+        //- A fiber's own step limit, at the sub-step fraction
+        scalar fiberStepLimit(const fiberParticle& p) const;
+
+        //- Mark as subStepping the fibers whose own step limits are below
+        //  the fluid step dt (their nextSolve() now, the others' at the
+        //  step's end); how many here, and how many of all processors'
+        //  ask for each count of sub-steps (the last: that count or more)
+        label selectSubStepping(const scalar dt, labelList& asking);
+
 
 
 public:

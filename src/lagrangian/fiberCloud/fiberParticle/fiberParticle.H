@@ -69,9 +69,14 @@ class fiberParticle
         //- Global fiber index (input order), kept through transfers
         label id_;
 
-        //- Whether it takes this fluid step's sub-steps (with the fibers
-        //  that need them; not written, carried through transfers)
+        //- Whether it solves at this sub-step (with the fibers that need
+        //  the sub-steps; not written, carried through transfers)
         bool subStepping_;
+
+        //- When in this fluid step it solves next [s from the step's start]
+        //  (a fiber that takes sub-steps at its own limit's multiple of the
+        //  sub-step; not written, carried through transfers)
+        scalar nextSolve_;
 
 
 public:
@@ -151,6 +156,8 @@ public:
             inline label id() const;
             inline bool subStepping() const;
             inline bool& subStepping();
+            inline scalar nextSolve() const;
+            inline scalar& nextSolve();
 
 
         // Tracking

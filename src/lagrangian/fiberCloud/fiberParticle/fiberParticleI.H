@@ -27,7 +27,8 @@ inline Foam::fiberParticle::fiberParticle
     length_(length),
     diameter_(diameter),
     id_(id),
-    subStepping_(false)
+    subStepping_(false),
+    nextSolve_(0)
 {}
 
 
@@ -96,6 +97,18 @@ inline bool Foam::fiberParticle::subStepping() const
 inline bool& Foam::fiberParticle::subStepping()
 {
     return subStepping_;
+}
+
+
+inline Foam::scalar Foam::fiberParticle::nextSolve() const
+{
+    return nextSolve_;
+}
+
+
+inline Foam::scalar& Foam::fiberParticle::nextSolve()
+{
+    return nextSolve_;
 }
 
 

@@ -29,14 +29,15 @@ Foam::fiberParticle::fiberParticle
 )
 :
     particle(mesh, is, readFields, newFormat),
-    subStepping_(false)
+    subStepping_(false),
+    nextSolve_(0)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
             is  >> axis_ >> U_ >> omega_ >> length_ >> diameter_ >> id_
-                >> subStepping_;
+                >> subStepping_ >> nextSolve_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -170,7 +171,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const fiberParticle& p)
             << token::SPACE << p.length_
             << token::SPACE << p.diameter_
             << token::SPACE << p.id_
-            << token::SPACE << p.subStepping_;
+            << token::SPACE << p.subStepping_
+            << token::SPACE << p.nextSolve_;
     }
     else
     {
