@@ -38,6 +38,24 @@ std::pair<double, double> typicalAndLargest
 } // End anonymous namespace
 
 
+std::pair<double, double> fiberCore::reachSearch::typicalAndFarthest
+(
+    const std::vector<double>& reaches,
+    const double floor,
+    const double base
+)
+{
+    const std::pair<double, double> e =
+        typicalAndLargest(reaches, typicalQuantile);
+    // Where the farthest point would widen the bins by little, every
+    // point is typical
+    const bool little =
+        std::max(floor, base + 2*e.second)
+     <= widening*std::max(floor, base + 2*e.first);
+    return little ? std::make_pair(e.second, e.second) : e;
+}
+
+
 fiberCore::periodicBins fiberCore::reachSearch::typicalBins
 (
     const Eigen::Vector3d& origin,
@@ -49,7 +67,7 @@ fiberCore::periodicBins fiberCore::reachSearch::typicalBins
 )
 {
     const std::pair<double, double> e =
-        typicalAndLargest(reaches, typicalQuantile);
+        typicalAndFarthest(reaches, floor, base);
     // Wide enough for two typical points, and for the farthest-reaching
     // point to search within periodicBins::maxReach bins (with a margin
     // for the rounding of the bins' width)
@@ -90,11 +108,18 @@ fiberCore::reachSearch::reachSearch
             "reachSearch: points, reaches and wanted differ in size"
         );
     }
-    const double typical = typicalAndLargest(reaches, typicalQuantile).first;
+    const double typical = typicalAndFarthest(reaches, floor, base).first;
+    // The bins that hold a wanted point: a far-reaching point that is not
+    // wanted looks only in those
+    std::vector<bool> holdsWanted(bins_.size(), false);
     for (int i = 0; i < n; ++i)
     {
         far_[i] = reaches[i] > typical;
         bins_.insert(i, points[i]);
+        if (wanted[i])
+        {
+            holdsWanted[bins_.binOf(points[i])] = true;
+        }
     }
 
     // Each far-reaching point finds the points within reach of it: every
@@ -126,6 +151,10 @@ fiberCore::reachSearch::reachSearch
             points_[f], layers,
             [&](const std::size_t bin, const Eigen::Vector3d&)
             {
+                if (!wanted[f] && !holdsWanted[bin])
+                {
+                    return;
+                }
                 for (const int m : bins_.bin(bin))
                 {
                     if
@@ -159,13 +188,16 @@ std::vector<int> fiberCore::reachSearch::candidates(const int i) const
     std::vector<int> ids;
     if (!far_[i])
     {
-        for (const int m : bins_.neighbours(points_[i]))
-        {
-            if (m != i && !far_[m])
-            {
-                ids.push_back(m);
-            }
-        }
+        ids = bins_.neighbours(points_[i]);
+        ids.erase
+        (
+            std::remove_if
+            (
+                ids.begin(), ids.end(),
+                [&](const int m) { return m == i || far_[m]; }
+            ),
+            ids.end()
+        );
     }
     ids.insert(ids.end(), reachedBy_[i].begin(), reachedBy_[i].end());
     return ids;

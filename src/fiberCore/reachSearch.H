@@ -13,9 +13,11 @@ Description
     own reach e_i: a pair is within reach where its periodic separation is
     below max(floor, base + e_i + e_j). A cell list (periodicBins) sized for
     the pairs of points that reach no farther than the typical point (the
-    typicalQuantile of the reaches) finds those in the 27 bins around; each
+    typicalQuantile of the reaches; all of them where the farthest would
+    widen the bins by little) finds those in the 27 bins around; each
     point that reaches farther searches the bins around it as far as it
-    reaches, for the points it reaches and those that reach it. So a few
+    reaches, for the points it reaches and those that reach it (one that
+    is not wanted, in the bins that hold a wanted point only). So a few
     far-reaching points (a fast fiber, a spinning one) widen their own
     search only, not every point's.
 
@@ -54,6 +56,15 @@ class reachSearch
 
     // Private member functions
 
+        //- The typical reach and the farthest (the farthest for both where
+        //  bins for it are at most widening times as wide)
+        static std::pair<double, double> typicalAndFarthest
+        (
+            const std::vector<double>& reaches,
+            double floor,
+            double base
+        );
+
         //- Bins for the points that reach no farther than the typical one
         static periodicBins typicalBins
         (
@@ -70,6 +81,10 @@ public:
 
     //- The quantile of the reaches that sets the bins
     static constexpr double typicalQuantile = 0.9;
+
+    //- The most the farthest point may widen the bins by, rather than
+    //  search beyond them
+    static constexpr double widening = 1.25;
 
 
     // Constructors

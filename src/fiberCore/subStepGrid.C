@@ -32,7 +32,8 @@ int fiberCore::sharedSubSteps
     const std::vector<int>& asking,
     const int left,
     const int most,
-    const double saving
+    const double nAll,
+    const double moveCost
 )
 {
     const long total = std::accumulate(asking.begin(), asking.end(), 0L);
@@ -52,10 +53,11 @@ int fiberCore::sharedSubSteps
         return left;
     }
     const int finer = (left + median - 1)/median*median;
-    return
-        finer <= most
-     && solvesOn(asking, finer) <= (1 - saving)*solvesOn(asking, left)
-      ? finer : left;
+    auto cost = [&](const int n)
+    {
+        return solvesOn(asking, n) + n*nAll*moveCost;
+    };
+    return finer <= most && cost(finer) < cost(left) ? finer : left;
 }
 
 

@@ -11,9 +11,11 @@ Description
     for left): each fiber solves at the largest multiple of the shared
     sub-step within its own limit. solvesOn gives the fibers' solves on n
     sub-steps; sharedSubSteps takes left, or the next multiple of the
-    median fiber's count where that saves the share `saving` of the solves
-    and stays within `most` sub-steps (a few stiff fibers then take the
-    finer sub-steps, the others each their own count, not the stiffest's).
+    median fiber's count where that costs less and stays within `most`
+    sub-steps (a few stiff fibers then take the finer sub-steps, the
+    others each their own count, not the stiffest's). The cost of n
+    sub-steps: the solves, and each sub-step's moving of all nAll fibers
+    at moveCost of a solve each.
 
 SourceFiles
     subStepGrid.C
@@ -37,7 +39,8 @@ int sharedSubSteps
     const std::vector<int>& asking,
     int left,
     int most,
-    double saving
+    double nAll,
+    double moveCost
 );
 
 } // End namespace fiberCore

@@ -2,6 +2,7 @@
 // kernel's moments on the box grid
 
 #include "boxKernel.H"
+#include "mortonOrder.H"
 #include "periodicBins.H"
 #include "reachSearch.H"
 #include "segmentDistance.H"
@@ -412,4 +413,54 @@ TEST(stressletDipoles, firstMomentIsMinusTheStressletOnTheCellsToo)
         EXPECT_LT((first + S).norm(), 1e-14*scale);
         EXPECT_LT((cells + S).norm(), 1e-9*scale);
     }
+}
+
+// The Morton order of a 16^3 lattice of cell centres: each octant before
+// the next, and every run of 64 consecutive cells a 4^3 block
+TEST(mortonOrder, fillsTheBoxBlockByBlock)
+{
+    const Vector3d origin(-1, 0, 2), L(2, 1, 0.5);
+    const int n = 16;
+    std::vector<std::pair<std::uint64_t, Eigen::Vector3i>> cells;
+    for (int k = 0; k < n; ++k)
+    {
+        for (int j = 0; j < n; ++j)
+        {
+            for (int i = 0; i < n; ++i)
+            {
+                const Vector3d p =
+                    origin
+                  + (Vector3d(i, j, k) + Vector3d::Constant(0.5))
+                   .cwiseProduct(L)/n;
+                cells.emplace_back
+                (
+                    mortonKey(p, origin, L), Eigen::Vector3i(i, j, k)
+                );
+            }
+        }
+    }
+    std::sort
+    (
+        cells.begin(), cells.end(),
+        [](const std::pair<std::uint64_t, Eigen::Vector3i>& a,
+           const std::pair<std::uint64_t, Eigen::Vector3i>& b)
+        {
+            return a.first < b.first;
+        }
+    );
+    for (std::size_t run = 0; run < cells.size(); run += 64)
+    {
+        Eigen::Vector3i lo(cells[run].second), hi(lo);
+        for (std::size_t m = run; m < run + 64; ++m)
+        {
+            lo = lo.cwiseMin(cells[m].second);
+            hi = hi.cwiseMax(cells[m].second);
+        }
+        EXPECT_EQ(hi - lo, Eigen::Vector3i::Constant(3)) << "run " << run;
+    }
+    // The first eighth is the lowest octant, the last the highest
+    EXPECT_EQ(cells[n*n*n/8 - 1].second, Eigen::Vector3i::Constant(7));
+    EXPECT_EQ(cells[7*n*n*n/8].second, Eigen::Vector3i::Constant(8));
+    // Outside the box: the nearest face's key
+    EXPECT_EQ(mortonKey(Vector3d(-5, -5, -5), origin, L), 0u);
 }

@@ -39,26 +39,31 @@ TEST(subStepGrid, solvesAtTheLargestMultipleWithinItsLimit)
     EXPECT_EQ(solvesOn(asking({{37, 10}, {55, 2}}), 55), 12*55);
 }
 
-// A few stiff fibers: the sub-steps go to the median count's multiple, the
-// stiff fibers take them all and the rest their own 37 (a third fewer
-// solves than all at the stiffest's 55)
+// A few stiff fibers among fibers that mostly need no sub-steps: the
+// sub-steps go to the median count's multiple, the stiff fibers take them
+// all and the rest their own 37 (a third fewer solves than all at the
+// stiffest's 55, at 74/55 of the cost of moving every fiber)
 TEST(subStepGrid, fewStiffFibersTakeTheFinerSubSteps)
 {
     const std::vector<int> a(asking({{37, 990}, {55, 10}}));
-    EXPECT_EQ(sharedSubSteps(a, 55, 100, 0.25), 74);
+    EXPECT_EQ(sharedSubSteps(a, 55, 100, 2000, 0.2), 74);
     EXPECT_LT(solvesOn(a, 74), 0.7*solvesOn(a, 55));
     // Not beyond the most sub-steps allowed
-    EXPECT_EQ(sharedSubSteps(a, 55, 73, 0.25), 55);
+    EXPECT_EQ(sharedSubSteps(a, 55, 73, 2000, 0.2), 55);
+    // Nor where moving every fiber costs more than the solves saved
+    EXPECT_EQ(sharedSubSteps(a, 55, 100, 10000, 0.2), 55);
 }
 
-// Where the finer sub-steps save little, or every fiber asks for the
-// stiffest's count, or half the fibers are stiff, they stay the stiffest's
+// Where every fiber asks for the stiffest's count, or half the fibers are
+// stiff, they stay the stiffest's
 TEST(subStepGrid, keepsTheStiffestsCountWhereFinerSavesLittle)
 {
-    EXPECT_EQ(sharedSubSteps(asking({{37, 990}, {40, 10}}), 40, 100, 0.25),
-        40);
-    EXPECT_EQ(sharedSubSteps(asking({{37, 1000}}), 37, 100, 0.25), 37);
-    EXPECT_EQ(sharedSubSteps(asking({{37, 500}, {55, 500}}), 55, 100, 0.25),
+    EXPECT_EQ(sharedSubSteps(asking({{37, 1000}}), 37, 100, 2000, 0.2), 37);
+    EXPECT_EQ
+    (
+        sharedSubSteps(asking({{37, 500}, {55, 500}}), 55, 100, 2000, 0.2),
+        55
+    );
+    EXPECT_EQ(sharedSubSteps(std::vector<int>(56, 0), 55, 100, 2000, 0.2),
         55);
-    EXPECT_EQ(sharedSubSteps(std::vector<int>(56, 0), 55, 100, 0.25), 55);
 }

@@ -17,6 +17,7 @@ License
 #include "spheroidStresslet.H"
 #include "sceneEstimates.H"
 #include "subStepGrid.H"
+#include "mortonOrder.H"
 #include "dictionaryKeys.H"
 #include "submodelLaws.H"
 #include "logPrecision.H"
@@ -77,11 +78,11 @@ const Foam::scalar maxValidatedNumberDensity = 1;
 // (pulledFiber, 32^3) and ran at 0.03 (16^3)
 const Foam::scalar maxStableInertiaRatio = 0.1;
 
-// The sub-steps are made finer than the stiffest fiber asks, to a multiple
-// of the median sub-stepping fiber's count, where that saves this share of
-// the sub-stepping fibers' solves (a sub-step also moves every fiber, at
-// a small fraction of a solve's cost)
-const Foam::scalar finerSubStepsSaving = 0.25;
+// A sub-step's cost per fiber (each moved, the pair searches rebuilt) over
+// a sub-stepping fiber's solve (its pairs, contacts and motion), fitted to
+// the DPMFoam comparison's held scene and --scale at 10^5: the sub-steps
+// are made finer than the stiffest fiber asks where that costs less
+const Foam::scalar subStepMoveCost = 0.2;
 
 } // End anonymous namespace
 
@@ -625,28 +626,35 @@ void Foam::fiberCloud::addStress
 }
 
 
-void Foam::fiberCloud::orderByCell()
+void Foam::fiberCloud::orderByPosition()
 {
-    DynamicList<fiberParticle*> fibers(size());
+    const fiberCore::vector3 origin(toEigen(box_.origin()));
+    const fiberCore::vector3 L(toEigen(box_.L()));
+    std::vector<std::pair<std::uint64_t, fiberParticle*>> fibers;
+    fibers.reserve(size());
     for (fiberParticle& p : *this)
     {
-        fibers.append(&p);
+        fibers.emplace_back
+        (
+            fiberCore::mortonKey(toEigen(p.position()), origin, L), &p
+        );
     }
-    for (fiberParticle* p : fibers)
+    for (const auto& f : fibers)
     {
-        remove(p);
+        remove(f.second);
     }
     std::stable_sort
     (
         fibers.begin(), fibers.end(),
-        [](const fiberParticle* a, const fiberParticle* b)
+        [](const std::pair<std::uint64_t, fiberParticle*>& a,
+           const std::pair<std::uint64_t, fiberParticle*>& b)
         {
-            return a->cell() < b->cell();
+            return a.first < b.first;
         }
     );
-    for (fiberParticle* p : fibers)
+    for (const auto& f : fibers)
     {
-        addParticle(p);
+        addParticle(f.second);
     }
 }
 
@@ -975,7 +983,7 @@ void Foam::fiberCloud::evolve()
     const scalar dt = mesh_.time().deltaTValue();
     const clockValue start(clockValue::now());
 
-    orderByCell();
+    orderByPosition();
     coupling_->clear();
     if (stress_.valid())
     {
@@ -1097,7 +1105,8 @@ void Foam::fiberCloud::evolve()
             left = fiberCore::sharedSubSteps
             (
                 std::vector<int>(asking.begin(), asking.end()), left,
-                maxSubCycles_, finerSubStepsSaving
+                maxSubCycles_, returnReduce(size(), sumOp<label>()),
+                subStepMoveCost
             );
             dtSub = dt/left;
             smallest = min(smallest, dtSub);

@@ -230,9 +230,10 @@ private:
             scalar& perpendicularSlip
         );
 
-        //- Order the fibers by their cell, so that neighbours lie
-        //  together in memory for the sampling and the pair updates
-        void orderByCell();
+        //- Order the fibers along the Morton curve through the box, so
+        //  that neighbours lie together in memory for the sampling and
+        //  the pair updates, in blocks rather than rows
+        void orderByPosition();
 
         //- A fiber's own step limit, at the sub-step fraction
         scalar fiberStepLimit(const fiberParticle& p) const;
