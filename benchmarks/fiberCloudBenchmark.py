@@ -14,9 +14,10 @@ sub-step, and the fitted exponent of cost against N (1 for a cell list).
 With --scale: the full physics (hydrodynamics, roughContact, magnetic
 charges with wall images, a 50 um cut-off and the pairs 40 um or more
 apart held over the sub-steps; one-way, 1 %, the box grown with N), the
-cloud's time per fiber-step against N, the fitted exponent, and the
-memory per fiber: the solver's peak resident memory over that of the
-same case without fibers, over N.
+cloud's time per fiber-step against N, the sub-stepping fibers' mean
+solves in the last step, the fitted exponent, and the memory per fiber:
+the solver's peak resident memory over that of the same case without
+fibers, over N.
 
 A benchmark, not a test: it prints figures and passes no verdict.
 
@@ -163,11 +164,24 @@ def peak_memory(case):
         return 1024 * int(f.read().split()[-1])
 
 
+def mean_solves(name):
+    """The sub-stepping fibers' mean solves in the run's last step (the
+    sub-steps where every fiber solves at each)."""
+    with open(os.path.join(HERE, "runs", name, "log.fiberFoam")) as f:
+        log = f.read()
+    lines = re.findall(r"^.* sub-steps, down to .*$", log, re.M)
+    if not lines:
+        return 1
+    solves = re.search(r"\(solving ([0-9.eE+-]+) times", lines[-1])
+    return (float(solves.group(1)) if solves
+            else float(re.search(r"(\d+) sub-steps", lines[-1]).group(1)))
+
+
 def full_scaling(args):
     """Full physics against N at 1 %: time and memory per fiber."""
     print(f"full physics, one-way, volume fraction 1%, {args.cells}^3 "
           f"cells, {args.steps} steps")
-    print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} "
+    print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} {'solves':>7} "
           f"{'cloud us/fiber-step':>20} {'us/fiber-sub-step':>18} "
           f"{'memory/fiber [B]':>17}")
     costs, per_sub_step = [], []
@@ -184,7 +198,8 @@ def full_scaling(args):
         cost = cloud / (args.steps - 1) / number
         costs.append(cost)
         per_sub_step.append(cost / sub)
-        print(f"{number:8d} {1e6 * side:9.0f} {sub:9d} {1e6 * cost:20.2f} "
+        print(f"{number:8d} {1e6 * side:9.0f} {sub:9d} "
+              f"{mean_solves(f'S{number}_{number}'):7.1f} {1e6 * cost:20.2f} "
               f"{1e6 * cost / sub:18.2f} "
               f"{(memory[1] - memory[0]) / number:17.0f}", flush=True)
     for name, values in (("step", costs), ("sub-step", per_sub_step)):

@@ -11,6 +11,7 @@ License
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -111,6 +112,20 @@ fiberCore::periodicBins::neighbours(const Eigen::Vector3d& p) const
         }
     }
     return ids;
+}
+
+
+double fiberCore::periodicBins::smallestBinSize() const
+{
+    double size = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < 3; ++d)
+    {
+        if (n_[d] > 1)
+        {
+            size = std::min(size, binSize_(d));
+        }
+    }
+    return size;
 }
 
 

@@ -93,8 +93,10 @@ public:
             return bins_[i];
         }
 
-        //- The narrowest bin's width
-        double smallestBinSize() const { return binSize_.minCoeff(); }
+        //- The narrowest bin's width among the directions split into more
+        //  than one bin (a single bin, which may be narrower than asked,
+        //  holds its whole direction); with none, infinite
+        double smallestBinSize() const;
 
         //- Visit the bins within reach bins of p's in each direction:
         //  visit(bin, shift), a bin (as binOf gives it) and the periodic

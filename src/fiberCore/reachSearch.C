@@ -63,11 +63,9 @@ fiberCore::periodicBins fiberCore::reachSearch::typicalBins
     const std::array<bool, 3>& periodic,
     const double floor,
     const double base,
-    const std::vector<double>& reaches
+    const std::pair<double, double>& e
 )
 {
-    const std::pair<double, double> e =
-        typicalAndFarthest(reaches, floor, base);
     // Wide enough for two typical points, and for the farthest-reaching
     // point to search within periodicBins::maxReach bins (with a margin
     // for the rounding of the bins' width)
@@ -96,8 +94,9 @@ fiberCore::reachSearch::reachSearch
 )
 :
     points_(points),
+    reach_(typicalAndFarthest(reaches, floor, base)),
     far_(points.size(), false),
-    bins_(typicalBins(origin, L, periodic, floor, base, reaches)),
+    bins_(typicalBins(origin, L, periodic, floor, base, reach_)),
     reachedBy_(points.size())
 {
     const int n = int(points.size());
@@ -108,7 +107,7 @@ fiberCore::reachSearch::reachSearch
             "reachSearch: points, reaches and wanted differ in size"
         );
     }
-    const double typical = typicalAndFarthest(reaches, floor, base).first;
+    const double typical = reach_.first;
     // The bins that hold a wanted point: a far-reaching point that is not
     // wanted looks only in those
     std::vector<bool> holdsWanted(bins_.size(), false);

@@ -14,7 +14,8 @@ Description
     below max(floor, base + e_i + e_j). A cell list (periodicBins) sized for
     the pairs of points that reach no farther than the typical point (the
     typicalQuantile of the reaches; all of them where the farthest would
-    widen the bins by little) finds those in the 27 bins around; each
+    widen the bins by at most `widening`), and no narrower than a
+    maxReach-th of the farthest search, finds those in the 27 bins; each
     point that reaches farther searches the bins around it as far as it
     reaches, for the points it reaches and those that reach it (one that
     is not wanted, in the bins that hold a wanted point only). So a few
@@ -34,6 +35,7 @@ SourceFiles
 
 #include "periodicBins.H"
 
+#include <utility>
 #include <vector>
 
 namespace fiberCore
@@ -43,8 +45,12 @@ class reachSearch
 {
     // Private data
 
-        //- The points, each point's reach beyond the typical one
+        //- The points, and whether each reaches beyond the typical one
         std::vector<Eigen::Vector3d> points_;
+
+        //- The typical and the farthest reach
+        std::pair<double, double> reach_;
+
         std::vector<bool> far_;
 
         periodicBins bins_;
@@ -73,7 +79,7 @@ class reachSearch
             const std::array<bool, 3>& periodic,
             double floor,
             double base,
-            const std::vector<double>& reaches
+            const std::pair<double, double>& reach
         );
 
 

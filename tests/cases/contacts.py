@@ -36,7 +36,9 @@
      step on average); its positions stay within 5e-2 of the largest
      displacement of the path where every fiber solves at every sub-step
      (measured 1.9e-2; with the stiffest fibers' sub-steps for all that
-     take them, 1.3e-2), at 0.53 of its cloud's time.
+     take them, 1.3e-2). The sub-stepping fibers solve at 0.53 of the
+     sub-steps (tolerance 0.75); in one run its cloud took 2.33 s against
+     the every-fiber path's 4.37 s (not checked: timing).
 """
 
 import os

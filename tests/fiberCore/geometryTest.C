@@ -327,6 +327,39 @@ TEST(reachSearch, findsEveryPairWithinItsOwnReachOnce)
     EXPECT_LT(listed, listedTypical + 2*farPairs);
 }
 
+// A box whose wall gap holds a single bin, narrower than the bins asked
+// for, and one point reaching far: its search covers the others without
+// more layers than the bins allow
+TEST(reachSearch, aSingleBinAcrossTheWallsLimitsNoSearch)
+{
+    const Vector3d L(10, 10, 1.1);
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vector3d> points;
+    std::vector<double> reaches;
+    for (int i = 0; i < 400; ++i)
+    {
+        points.emplace_back(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
+        reaches.push_back(i == 0 ? 2.5 : 0.1*u(gen));
+    }
+    const reachSearch search
+    (
+        Vector3d::Zero(), L, {true, true, false}, 1, 1, points, reaches,
+        std::vector<bool>(points.size(), true)
+    );
+    std::vector<int> found = search.candidates(0);
+    std::sort(found.begin(), found.end());
+    for (int j = 1; j < int(points.size()); ++j)
+    {
+        const double r = search.minimumImage(points[j] - points[0]).norm();
+        if (r < 1 + reaches[0] + reaches[j])
+        {
+            EXPECT_TRUE(std::binary_search(found.begin(), found.end(), j))
+                << "point " << j << " at " << r;
+        }
+    }
+}
+
 TEST(periodicBins, minimumImage)
 {
     const periodicBins bins

@@ -666,6 +666,19 @@ Foam::scalar Foam::fiberCloud::fiberStepLimit(const fiberParticle& p) const
 }
 
 
+Foam::scalar Foam::fiberCloud::ownStep
+(
+    const fiberParticle& p,
+    const scalar dtSub,
+    const label left
+) const
+{
+    const scalar multiple =
+        std::floor(fiberStepLimit(p)/dtSub*(1 + 1e-9));
+    return dtSub*min(max(multiple, scalar(1)), scalar(left));
+}
+
+
 Foam::label Foam::fiberCloud::selectSubStepping
 (
     const scalar dt,
@@ -1067,12 +1080,10 @@ void Foam::fiberCloud::evolve()
             // own multiples of the sub-step, the sub-step is split into
             // whole parts instead, which keep their solves (at most twice
             // as many sub-steps, each fiber solving as its own limit asks)
-            const label needed =
-                max(label(std::ceil((dt - done)/limit - SMALL)), 1);
-            left =
-                selective
-              ? left*label(std::ceil(dtSub/limit - SMALL))
-              : needed;
+            // (counted in scalars: a vanishing limit asks for more than
+            // a label holds)
+            const scalar needed =
+                max(std::ceil((dt - done)/limit - SMALL), scalar(1));
             if (subSteps + needed > maxSubCycles_)
             {
                 FatalErrorInFunction
@@ -1089,6 +1100,10 @@ void Foam::fiberCloud::evolve()
                 }
                 FatalError << exit(FatalError);
             }
+            left =
+                selective
+              ? left*label(std::ceil(dtSub/limit - SMALL))
+              : label(needed);
             dtSub = (dt - done)/left;
             smallest = min(smallest, dtSub);
             limitedBy = tightest.name;
@@ -1136,18 +1151,7 @@ void Foam::fiberCloud::evolve()
                     dtSolve = dt;
                     if (p.subStepping())
                     {
-                        dtSolve = dtSub*min
-                        (
-                            max
-                            (
-                                std::floor
-                                (
-                                    fiberStepLimit(p)/dtSub*(1 + 1e-9)
-                                ),
-                                scalar(1)
-                            ),
-                            scalar(left)
-                        );
+                        dtSolve = ownStep(p, dtSub, left);
                         p.nextSolve() = done + dtSolve;
                         ++solves;
                     }

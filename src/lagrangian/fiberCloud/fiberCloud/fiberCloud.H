@@ -238,12 +238,20 @@ private:
         //- A fiber's own step limit, at the sub-step fraction
         scalar fiberStepLimit(const fiberParticle& p) const;
 
+        //- A sub-stepping fiber's step: the largest multiple of the
+        //  sub-step within its own limit, at least one, at most the left
+        scalar ownStep
+        (
+            const fiberParticle& p,
+            const scalar dtSub,
+            const label left
+        ) const;
+
         //- Mark as subStepping the fibers whose own step limits are below
         //  the fluid step dt (their nextSolve() now, the others' at the
         //  step's end); how many here, and how many of all processors'
         //  ask for each count of sub-steps (the last: that count or more)
         label selectSubStepping(const scalar dt, labelList& asking);
-
 
 
 public:

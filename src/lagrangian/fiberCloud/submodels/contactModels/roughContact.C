@@ -282,13 +282,13 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     {
         return bySlip ? slipReach(b) : closing(b);
     };
-    scalar farthest = 0;
+    scalar farthestReach = 0;
     for (const fiberRecord& r : mine)
     {
-        farthest = max(farthest, reachOf(r.body()));
+        farthestReach = max(farthestReach, reachOf(r.body()));
     }
     searchRadius_ =
-        max(always, base + 2*returnReduce(farthest, maxOp<scalar>()));
+        max(always, base + 2*returnReduce(farthestReach, maxOp<scalar>()));
 
     states_.clear();
     ids_.clear();
