@@ -1079,9 +1079,9 @@ void Foam::fiberCloud::evolve()
             // The steps the stiffest fiber needs; with the fibers at their
             // own multiples of the sub-step, the sub-step is split into
             // whole parts instead, which keep their solves (at most twice
-            // as many sub-steps, each fiber solving as its own limit asks)
-            // (counted in scalars: a vanishing limit asks for more than
-            // a label holds)
+            // as many sub-steps, each fiber solving as its own limit asks).
+            // Counted in scalars: a vanishing limit asks for more than a
+            // label holds
             const scalar needed =
                 max(std::ceil((dt - done)/limit - SMALL), scalar(1));
             if (subSteps + needed > maxSubCycles_)
@@ -1120,8 +1120,7 @@ void Foam::fiberCloud::evolve()
             left = fiberCore::sharedSubSteps
             (
                 std::vector<int>(asking.begin(), asking.end()), left,
-                maxSubCycles_, returnReduce(size(), sumOp<label>()),
-                subStepMoveCost
+                maxSubCycles_, nFibers(), subStepMoveCost
             );
             dtSub = dt/left;
             smallest = min(smallest, dtSub);

@@ -16,6 +16,8 @@ License
 #include "fiberRecord.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -264,12 +266,16 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     };
     const label nLocal = mine.size();
     const scalar n = max(returnReduce(nLocal, sumOp<label>()), 1);
+    // The local fibers' reaches by both bounds, then by the one taken
+    std::vector<double> reaches(nLocal), slipReaches(nLocal);
     scalar sumClosing = 0, sumSlip = 0;
-    for (const fiberRecord& r : mine)
+    forAll(mine, k)
     {
-        const fiberCore::bodyState b(r.body());
-        sumClosing += closing(b);
-        sumSlip += slipReach(b);
+        const fiberCore::bodyState b(mine[k].body());
+        reaches[k] = closing(b);
+        slipReaches[k] = slipReach(b);
+        sumClosing += reaches[k];
+        sumSlip += slipReaches[k];
     }
     reduce(sumClosing, sumOp<scalar>());
     reduce(sumSlip, sumOp<scalar>());
@@ -278,15 +284,12 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
      && sheared*(l + D + range) + 2*sumSlip/n
       < l + D + range + 2*sumClosing/n;
     const scalar base = (bySlip ? sheared : 1)*(l + D + range);
-    auto reachOf = [&](const fiberCore::bodyState& b)
+    if (bySlip)
     {
-        return bySlip ? slipReach(b) : closing(b);
-    };
-    scalar farthestReach = 0;
-    for (const fiberRecord& r : mine)
-    {
-        farthestReach = max(farthestReach, reachOf(r.body()));
+        reaches.swap(slipReaches);
     }
+    const scalar farthestReach =
+        reaches.empty() ? 0 : *std::max_element(reaches.begin(), reaches.end());
     searchRadius_ =
         max(always, base + 2*returnReduce(farthestReach, maxOp<scalar>()));
 
@@ -304,13 +307,19 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             ids_.push_back(r.id);
         }
     }
+    // The halo's reaches after the local ones
     std::vector<Eigen::Vector3d> centres;
-    std::vector<double> reaches;
     std::vector<bool> wantedPoints(states_.size(), false);
     for (std::size_t k = 0; k < states_.size(); ++k)
     {
         centres.push_back(states_[k].centre);
-        reaches.push_back(reachOf(states_[k]));
+        if (label(k) >= nLocal)
+        {
+            reaches.push_back
+            (
+                bySlip ? slipReach(states_[k]) : closing(states_[k])
+            );
+        }
         wantedPoints[k] = label(k) < nLocal && wanted[k];
     }
     search_.reset
