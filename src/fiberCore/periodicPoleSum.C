@@ -170,20 +170,24 @@ void fiberCore::periodicPoleSum::addReaction
     const magneticFiber& g = fibers_[j];
     std::array<vector3, 3> ofGroup{vector3::Zero(), vector3::Zero(),
         vector3::Zero()};
-    for (int r = 0; r < nRanges; ++r)
+    for (int b = 0; b < 2; ++b)
     {
-        const int kind = r % nKinds;
-        vector3 F(-forces.ofRange[r]);
-        if (mirrored(kind))
+        vector3 onPole(vector3::Zero());
+        for (int kind = 0; kind < nKinds; ++kind)
         {
-            F(2) = -F(2);
+            vector3 F(-forces.ofRange[nKinds*b + kind]);
+            if (mirrored(kind))
+            {
+                F(2) = -F(2);
+            }
+            ofGroup[reactionGroupOf(kind)] += F;
+            onPole += F;
         }
-        ofGroup[reactionGroupOf(kind)] += F;
-        action.force += F;
-        // Pole r/nKinds of g, relative to its centre
+        // Pole b of g, relative to its centre
         const vector3& lever =
-            sources_[first_[nRanges*j + nKinds*(r/nKinds) + real_]].position;
-        action.torque += lever.cross(F);
+            sources_[first_[nRanges*j + nKinds*b + real_]].position;
+        action.force += onPole;
+        action.torque += lever.cross(onPole);
     }
     addStress(g, 0.5*d, ofGroup, action);
     action.stiffness = std::max(action.stiffness, forces.stiffness);
@@ -198,16 +202,40 @@ void fiberCore::periodicPoleSum::addStress
     poleAction& action
 ) const
 {
-    action.stress +=
-        pairVirial(lever, ofGroup[0])
-      + pairVirial(vector3(0, 0, f.centre(2) - zMin()), ofGroup[1])
-      + pairVirial(vector3(0, 0, f.centre(2) - zMax()), ofGroup[2]);
+    // The images' levers lie along z: their virials fill one column
+    action.stress += pairVirial(lever, ofGroup[0]);
+    action.stress.col(2) -=
+        (f.centre(2) - zMin())*ofGroup[1] + (f.centre(2) - zMax())*ofGroup[2];
     action.wallForces[0] += ofGroup[1];
     action.wallForces[1] += ofGroup[2];
 }
 
 
-void fiberCore::periodicPoleSum::addPartner
+void fiberCore::periodicPoleSum::addPair
+(
+    const magneticFiber& f,
+    const std::array<magneticPole, 2>& poles,
+    const std::size_t j,
+    const vector3& d,
+    poleAction& action,
+    poleAction* reaction
+) const
+{
+    rangeForces forces;
+    forcesOf
+    (
+        poles, 0.5*f.diameter, sources_.data(), first_.data() + nRanges*j,
+        f.centre + d, forces
+    );
+    addTo(f, poles, forces, f.centre + d, action);
+    if (reaction)
+    {
+        addReaction(j, forces, d, *reaction);
+    }
+}
+
+
+inline void fiberCore::periodicPoleSum::addPartner
 (
     const magneticFiber& f,
     const std::array<magneticPole, 2>& poles,
@@ -218,6 +246,7 @@ void fiberCore::periodicPoleSum::addPartner
     poleAction* reaction
 ) const
 {
+    // Inline: most candidates of a cell list lie out of range
     const double distance2 = d.squaredNorm();
     if
     (
@@ -225,17 +254,7 @@ void fiberCore::periodicPoleSum::addPartner
      && (range.outer == 0 || distance2 < range.outer*range.outer)
     )
     {
-        rangeForces forces;
-        forcesOf
-        (
-            poles, 0.5*f.diameter, sources_.data(),
-            first_.data() + nRanges*j, f.centre + d, forces
-        );
-        addTo(f, poles, forces, f.centre + d, action);
-        if (reaction)
-        {
-            addReaction(j, forces, d, *reaction);
-        }
+        addPair(f, poles, j, d, action, reaction);
     }
 }
 

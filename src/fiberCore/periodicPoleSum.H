@@ -272,9 +272,20 @@ class periodicPoleSum
             poleAction& action
         ) const;
 
-        //- Add fiber j's sources at separation d from f, if d is in range,
-        //  and to reaction (if given) the reaction on j
-        void addPartner
+        //- Add fiber j's sources at separation d from f, and to reaction
+        //  (if given) the reaction on j
+        void addPair
+        (
+            const magneticFiber& f,
+            const std::array<magneticPole, 2>& poles,
+            std::size_t j,
+            const vector3& d,
+            poleAction& action,
+            poleAction* reaction
+        ) const;
+
+        //- The same, if d is in range
+        inline void addPartner
         (
             const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
