@@ -22,6 +22,7 @@ void fiberCore::periodicPoleSum::addSourcesOf
     const magneticFiber& f,
     const bool real,
     std::vector<magneticPole>& sources,
+    std::vector<double>& shifts,
     std::vector<std::size_t>& first
 ) const
 {
@@ -56,6 +57,7 @@ void fiberCore::periodicPoleSum::addSourcesOf
                 (
                     {poles[b].position - f.centre, poles[b].charge}
                 );
+                shifts.push_back(0);
             }
             for (std::size_t m = b*perPole; m < (b + 1)*perPole; ++m)
             {
@@ -69,6 +71,14 @@ void fiberCore::periodicPoleSum::addSourcesOf
                     sources.push_back
                     (
                         {image.position - f.centre, image.charge}
+                    );
+                    // The image's fiber's centre: the pole's image of it
+                    const double z = poles[b].position(2);
+                    shifts.push_back
+                    (
+                        mirrored
+                      ? image.position(2) + z - 2*f.centre(2)
+                      : image.position(2) - z
                     );
                 }
             }
@@ -94,24 +104,47 @@ fiberCore::vector3 fiberCore::periodicPoleSum::minimumImage
 }
 
 
+inline bool fiberCore::periodicPoleSum::inRange
+(
+    const vector3& d,
+    const pairRange& range
+)
+{
+    const double distance2 = d.squaredNorm();
+    return
+        distance2 >= range.inner*range.inner
+     && (range.outer == 0 || distance2 < range.outer*range.outer);
+}
+
+
 void fiberCore::periodicPoleSum::forcesOf
 (
     const std::array<magneticPole, 2>& poles,
     const double radius,
     const magneticPole* sources,
+    const double* shifts,
     const std::size_t* first,
-    const vector3& c,
+    const vector3& centre,
+    const vector3& d,
+    const pairRange* range,
     rangeForces& forces
 ) const
 {
     // Summed in locals, which the compiler keeps in registers
+    const vector3 c(centre + d);
     double stiffness = 0;
+    long evaluated = 0;
     forces.onPole = {vector3::Zero(), vector3::Zero()};
     for (int r = 0; r < nRanges; ++r)
     {
         vector3 F0(vector3::Zero()), F1(vector3::Zero());
         for (std::size_t b = first[r]; b < first[r + 1]; ++b)
         {
+            if (range && !inRange(d + vector3(0, 0, shifts[b]), *range))
+            {
+                continue;
+            }
+            ++evaluated;
             const magneticPole charge
             {
                 c + sources[b].position, sources[b].charge
@@ -124,7 +157,57 @@ void fiberCore::periodicPoleSum::forcesOf
         forces.ofRange[r] = F0 + F1;
     }
     forces.stiffness = stiffness;
-    forces.evaluations = 2*(first[nRanges] - first[0]);
+    forces.evaluations = 2*evaluated;
+}
+
+
+void fiberCore::periodicPoleSum::realForcesOf
+(
+    const std::array<magneticPole, 2>& poles,
+    const double radius,
+    const std::size_t j,
+    const vector3& c,
+    rangeForces& forces
+) const
+{
+    double stiffness = 0;
+    forces.onPole = {vector3::Zero(), vector3::Zero()};
+    forces.ofRange.fill(vector3::Zero());
+    for (int b = 0; b < 2; ++b)
+    {
+        const magneticPole& source = realPoles_[2*j + b];
+        const magneticPole charge{c + source.position, source.charge};
+        const vector3 F0
+        (
+            magneticCharges::coulomb(poles[0], charge, radius, stiffness)
+        );
+        const vector3 F1
+        (
+            magneticCharges::coulomb(poles[1], charge, radius, stiffness)
+        );
+        forces.onPole[0] += F0;
+        forces.onPole[1] += F1;
+        forces.ofRange[nKinds*b + real_] = F0 + F1;
+    }
+    forces.stiffness = stiffness;
+    forces.evaluations = 4;
+}
+
+
+bool fiberCore::periodicPoleSum::imagesReach
+(
+    const vector3& centre,
+    const vector3& d,
+    const pairRange& range
+) const
+{
+    // The first mirror images lie the two centres' heights above the
+    // bottom wall (below the top wall) apart, at least; the others the gap
+    const double H = L_(2);
+    const double heights = 2*(centre(2) - zMin()) + d(2);
+    return
+        range.outer == 0 || H < range.outer
+     || std::min(heights, 2*H - heights) < range.outer;
 }
 
 
@@ -184,8 +267,7 @@ void fiberCore::periodicPoleSum::addReaction
             onPole += F;
         }
         // Pole b of g, relative to its centre
-        const vector3& lever =
-            sources_[first_[nRanges*j + nKinds*b + real_]].position;
+        const vector3& lever = realPoles_[2*j + b].position;
         action.force += onPole;
         action.torque += lever.cross(onPole);
     }
@@ -217,16 +299,37 @@ void fiberCore::periodicPoleSum::addPair
     const std::array<magneticPole, 2>& poles,
     const std::size_t j,
     const vector3& d,
+    const pairRange* range,
     poleAction& action,
     poleAction* reaction
 ) const
 {
+    // Without images in reach, the real poles alone (stored apart)
     rangeForces forces;
-    forcesOf
+    if
     (
-        poles, 0.5*f.diameter, sources_.data(), first_.data() + nRanges*j,
-        f.centre + d, forces
-    );
+        !settings_.wallImages
+     || (range && !imagesReach(f.centre, d, *range))
+    )
+    {
+        if (range && !inRange(d, *range))
+        {
+            return;
+        }
+        realForcesOf(poles, 0.5*f.diameter, j, f.centre + d, forces);
+    }
+    else
+    {
+        forcesOf
+        (
+            poles, 0.5*f.diameter, sources_.data(), shifts_.data(),
+            first_.data() + nRanges*j, f.centre, d, range, forces
+        );
+        if (forces.evaluations == 0)
+        {
+            return;
+        }
+    }
     addTo(f, poles, forces, f.centre + d, action);
     if (reaction)
     {
@@ -246,15 +349,19 @@ inline void fiberCore::periodicPoleSum::addPartner
     poleAction* reaction
 ) const
 {
-    // Inline: most candidates of a cell list lie out of range
-    const double distance2 = d.squaredNorm();
-    if
-    (
-        distance2 >= range.inner*range.inner
-     && (range.outer == 0 || distance2 < range.outer*range.outer)
-    )
+    // Inline: most candidates of a cell list lie out of range. Each
+    // image by its own centre, where the cut-off takes them so: no nearer
+    // than its fiber's, in the box
+    if (!settings_.cutoffEachImage)
     {
-        addPair(f, poles, j, d, action, reaction);
+        if (inRange(d, range))
+        {
+            addPair(f, poles, j, d, nullptr, action, reaction);
+        }
+    }
+    else if (range.outer == 0 || d.squaredNorm() < range.outer*range.outer)
+    {
+        addPair(f, poles, j, d, &range, action, reaction);
     }
 }
 
@@ -381,11 +488,26 @@ void fiberCore::periodicPoleSum::setFibers
     }
 
     sources_.clear();
+    shifts_.clear();
     first_.clear();
+    realPoles_.clear();
     indexOf_.clear();
     for (std::size_t j = 0; j < fibers_.size(); ++j)
     {
-        addSourcesOf(fibers_[j], true, sources_, first_);
+        const magneticFiber& f = fibers_[j];
+        for
+        (
+            const magneticPole& p
+          : magneticCharges::poles
+            (
+                f.centre, f.axis, f.length, f.diameter, settings_.M,
+                settings_.eH
+            )
+        )
+        {
+            realPoles_.push_back({p.position - f.centre, p.charge});
+        }
+        addSourcesOf(fibers_[j], true, sources_, shifts_, first_);
         indexOf_[fibers_[j].id] = j;
     }
     first_.push_back(sources_.size());
@@ -400,17 +522,21 @@ void fiberCore::periodicPoleSum::addOwnImages
     poleAction& action
 ) const
 {
-    // Its real poles excluded
-    if (settings_.wallImages && range.inner == 0)
+    // Its real poles excluded; each image by its own centre, where the
+    // cut-off takes them so
+    const bool each = settings_.cutoffEachImage;
+    if (settings_.wallImages && (each || range.inner == 0))
     {
         std::vector<magneticPole> images;
+        std::vector<double> shifts;
         std::vector<std::size_t> first;
-        addSourcesOf(f, false, images, first);
+        addSourcesOf(f, false, images, shifts, first);
         first.push_back(images.size());
         rangeForces forces;
         forcesOf
         (
-            poles, 0.5*f.diameter, images.data(), first.data(), f.centre,
+            poles, 0.5*f.diameter, images.data(), shifts.data(),
+            first.data(), f.centre, vector3::Zero(), each ? &range : nullptr,
             forces
         );
         addTo(f, poles, forces, f.centre, action);

@@ -15,7 +15,9 @@ Description
     periodic copies around it (chosen relative to itself, so that a
     common shift changes nothing), and with wall images (ferromagnetic
     walls, up to 2k + 1 reflections) the images of every fiber and its
-    own. A cut-off radius keeps the copies whose centres lie within it;
+    own. A cut-off radius keeps the copies whose centres lie within it
+    (a partner's wall images with it, or, cutoffEachImage, each by its own
+    centre, which away from the walls lies beyond the cut-off);
     below half the box a cell list finds them among the minimum images,
     and the fibers are stored in the order of its bins.
     A sum may take only the pairs whose centres lie in a range of
@@ -81,12 +83,18 @@ struct poleSumSettings
 
     //- Radius of the copies' centres kept [m]; 0: all
     double cutoff;
+
+    //- Whether each wall image counts by its own centre (the image of
+    //  its fiber's), as a periodic copy does; else with its fiber
+    bool cutoffEachImage;
 };
 
 
 //- The pairs a sum takes: those whose centres (of the partner's copy)
-//  lie at distances in [inner, outer); outer 0: no bound. The fiber's own
-//  wall images belong to the range that starts at 0.
+//  lie at distances in [inner, outer); outer 0: no bound. A partner's
+//  wall images belong to its range, and the fiber's own to the range that
+//  starts at 0; with cutoffEachImage each image to the range of its own
+//  centre.
 struct pairRange
 {
     double inner;
@@ -186,9 +194,15 @@ class periodicPoleSum
 
         //- Every fiber's charges relative to its centre, in one array:
         //  range r (pole r/nKinds, kind r%nKinds) of fiber j from
-        //  first_[nRanges j + r] to the next
+        //  first_[nRanges j + r] to the next; and each one's shift in z
+        //  from the fiber's centre to its copy's (0 for the real poles)
         std::vector<magneticPole> sources_;
+        std::vector<double> shifts_;
         std::vector<std::size_t> first_;
+
+        //- The real poles apart, two a fiber (relative to its centre):
+        //  the pairs beyond the images' reach read these alone
+        std::vector<magneticPole> realPoles_;
 
         //- A fiber's place in fibers_, by id
         std::unordered_map<int, std::size_t> indexOf_;
@@ -222,23 +236,50 @@ class periodicPoleSum
             const magneticFiber& f,
             bool real,
             std::vector<magneticPole>& sources,
+            std::vector<double>& shifts,
             std::vector<std::size_t>& first
         ) const;
 
         //- Separation d shifted along x and y to the nearest image
         vector3 minimumImage(const vector3& d) const;
 
+        //- Whether separation d lies in range
+        static inline bool inRange(const vector3& d, const pairRange& range);
+
         //- The forces on poles (balls of the radius) of the charge ranges
         //  that begin at first (first[0] to first[nRanges]) in sources,
-        //  carried by a body centred at c
+        //  carried by a body centred at d from the centre; with a range,
+        //  only the charges whose copies' centres lie in it
         void forcesOf
         (
             const std::array<magneticPole, 2>& poles,
             double radius,
             const magneticPole* sources,
+            const double* shifts,
             const std::size_t* first,
+            const vector3& centre,
+            const vector3& d,
+            const pairRange* range,
+            rangeForces& forces
+        ) const;
+
+        //- The same for fiber j's real poles alone, centred at c
+        void realForcesOf
+        (
+            const std::array<magneticPole, 2>& poles,
+            double radius,
+            std::size_t j,
             const vector3& c,
             rangeForces& forces
+        ) const;
+
+        //- Whether any wall image of a fiber at separation d from centre
+        //  may lie in range (both in the box)
+        bool imagesReach
+        (
+            const vector3& centre,
+            const vector3& d,
+            const pairRange& range
         ) const;
 
         //- Add the forces of a body centred at c to the action on f
@@ -272,19 +313,21 @@ class periodicPoleSum
             poleAction& action
         ) const;
 
-        //- Add fiber j's sources at separation d from f, and to reaction
-        //  (if given) the reaction on j
+        //- Add fiber j's sources at separation d from f (those whose
+        //  copies lie in range, if given), and to reaction (if given) the
+        //  reaction on j
         void addPair
         (
             const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
             std::size_t j,
             const vector3& d,
+            const pairRange* range,
             poleAction& action,
             poleAction* reaction
         ) const;
 
-        //- The same, if d is in range
+        //- The same for the sources in range
         inline void addPartner
         (
             const magneticFiber& f,
@@ -296,7 +339,7 @@ class periodicPoleSum
             poleAction* reaction
         ) const;
 
-        //- Add the action of f's own wall images, if range starts at 0
+        //- Add the action of f's own wall images in range
         void addOwnImages
         (
             const magneticFiber& f,

@@ -29,10 +29,14 @@ poleSumSettings settings
     const int shells,
     const bool wallImages = false,
     const int reflections = 1,
-    const double cutoff = 0
+    const double cutoff = 0,
+    const bool cutoffEachImage = false
 )
 {
-    return poleSumSettings{M, ez, shells, wallImages, reflections, cutoff};
+    return poleSumSettings
+    {
+        M, ez, shells, wallImages, reflections, cutoff, cutoffEachImage
+    };
 }
 
 // The charges +-q, q = M pi D^2/4 (z.e_z), at the ends c +- l/2 z
@@ -299,25 +303,30 @@ TEST(periodicPoleSum, nearAndHeldPairsAddUpToTheWholeSum)
     // sum whose cell list is r wide, and the rest from the whole sum, make
     // the whole action (force, torque, stress, wall forces, evaluations),
     // with and without a cut-off, with periodic copies and wall images
+    // (with their fibers, or each by its own centre)
     const Vector3d L(1e-3, 1e-3, 1e-3);
     const std::vector<magneticFiber> fibers = randomFibers(40, L, 5, false);
     const double r = 2.5*l;
+    for (const bool each : {false, true})
     for (const double cutoff : {0.0, 4e-4})
     {
-        const poleSumSettings s(settings(1, true, 1, cutoff));
+        const poleSumSettings s(settings(1, true, 1, cutoff, each));
         poleSumSettings nearSettings(s);
         nearSettings.cutoff = r;
         periodicPoleSum whole(s, Vector3d::Zero(), L);
         periodicPoleSum near(nearSettings, Vector3d::Zero(), L);
         whole.setFibers(fibers);
         near.setFibers(fibers);
-        long held = 0;
+        long held = 0, nearby = 0;
         for (const magneticFiber& f : fibers)
         {
             const poleAction all(whole.actionOn(f, {0, cutoff}));
             const poleAction far(whole.actionOn(f, {r, cutoff}));
             poleAction split(near.actionOn(f, {0, r}));
-            EXPECT_GT(split.evaluations, 0);
+            // (Every fiber's own images lie near it, unless each image
+            // counts by its own centre)
+            EXPECT_TRUE(each || split.evaluations > 0);
+            nearby += split.evaluations;
             held += far.evaluations;
             split += far;
             const double F = all.force.norm(), T = all.torque.norm();
@@ -332,6 +341,7 @@ TEST(periodicPoleSum, nearAndHeldPairsAddUpToTheWholeSum)
             EXPECT_NEAR(split.stiffness, all.stiffness, 1e-12*all.stiffness);
         }
         EXPECT_GT(held, 0) << cutoff;
+        EXPECT_GT(nearby, 0) << cutoff;
     }
 }
 
@@ -354,12 +364,14 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
     // One evaluation per pair gives both fibers' actions: the reaction of
     // a partner's translated images from the other wall, of its mirrored
     // images reflected; with and without a range's inner bound, for all
-    // fibers, two thirds and a fifth of them, at 1 and 2 reflections
+    // fibers, two thirds and a fifth of them, at 1 and 2 reflections, the
+    // images with their fibers or each by its own centre
     const Vector3d L(1e-3, 1e-3, 1e-3);
     const std::vector<magneticFiber> fibers = randomFibers(60, L, 7, false);
+    for (const bool each : {false, true})
     for (const int reflections : {1, 2})
     {
-        const poleSumSettings s(settings(0, true, reflections, 3e-4));
+        const poleSumSettings s(settings(0, true, reflections, 3e-4, each));
         periodicPoleSum sum(s, Vector3d::Zero(), L);
         sum.setFibers(fibers);
         for (const pairRange range : {pairRange{0, 3e-4}, {1.5e-4, 3e-4}})
@@ -417,9 +429,10 @@ TEST(periodicPoleSum, pairsAcrossProcessorsAreEvaluatedOnce)
     {
         processors.push_back(std::min(int(3*f.centre(0)/L(0)), 2));
     }
-    const poleSumSettings s(settings(0, true, 1, 3e-4));
+    for (const bool each : {false, true})
     for (const pairRange range : {pairRange{0, 3e-4}, {1.5e-4, 3e-4}})
     {
+        const poleSumSettings s(settings(0, true, 1, 3e-4, each));
         periodicPoleSum whole(s, Vector3d::Zero(), L);
         whole.setFibers(fibers);
         std::vector<int> all;
@@ -651,3 +664,69 @@ TEST(periodicPoleSum, reflectionsConvergeToTheIndependentSum)
     EXPECT_LT(largest[1], 1e-3);
     EXPECT_LT(largest.back(), 1e-6);
 }
+
+// Each wall image by its own centre (cutoffEachImage): against the whole
+// sum over the minimum images and their images (errors over the largest
+// force of the configuration), the error falls with the radius, and a
+// radius beyond every image gives the whole sum; the images far from
+// the walls drop out, and with them most evaluations
+TEST(periodicPoleSum, eachImageCutoffConvergesToTheWholeSum)
+{
+    const Vector3d L(5e-4, 5e-4, 5e-4);
+    const std::vector<double> radii{1.2, 1.5, 2, 2.4, 30};
+    std::vector<std::vector<double>> errors;
+    for (const unsigned seed : seeds)
+    {
+        const std::vector<magneticFiber> fibers =
+            randomFibers(10, L, seed, true);
+        std::vector<double> e(radii.size(), 0);
+        double largest = 0;
+        for (int i = 0; i < 10; ++i)
+        {
+            const poleAction all
+            (
+                productionAction(fibers, i, L, settings(0, true, 1))
+            );
+            largest = std::max(largest, all.force.norm());
+            for (std::size_t k = 0; k < radii.size(); ++k)
+            {
+                const poleSumSettings s
+                (
+                    settings(0, true, 1, radii[k]*l, true)
+                );
+                const poleAction a(productionAction(fibers, i, L, s));
+                const poleAction withFiber
+                (
+                    productionAction
+                    (
+                        fibers, i, L, settings(0, true, 1, radii[k]*l)
+                    )
+                );
+                e[k] = std::max(e[k], (a.force - all.force).norm());
+                if (k + 1 < radii.size())
+                {
+                    EXPECT_LT(a.evaluations, withFiber.evaluations);
+                }
+                else
+                {
+                    EXPECT_EQ(a.evaluations, all.evaluations);
+                }
+            }
+        }
+        for (double& x : e)
+        {
+            x /= largest;
+        }
+        errors.push_back(e);
+    }
+    std::vector<double> largest, median;
+    tabulate("cutoff/l, each image", radii, errors, largest, median);
+    for (std::size_t r = 1; r < radii.size(); ++r)
+    {
+        EXPECT_LE(median[r], median[r - 1]);
+    }
+    EXPECT_LT(largest.back(), 1e-12);
+}
+
+
+// ************************************************************************* //

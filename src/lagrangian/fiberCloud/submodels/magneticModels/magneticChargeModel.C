@@ -106,7 +106,8 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
         0, fiberCore::vector3::Zero(), dict.get<label>("periodicShells"),
         dict.get<bool>("wallImages"),
         dict.getOrDefault<label>("reflections", 1),
-        dict.getOrDefault<scalar>("cutoff", 0)
+        dict.getOrDefault<scalar>("cutoff", 0),
+        dict.getOrDefault<bool>("cutoffEachImage", false)
     },
     spread_(false),
     stiffestPair_(0),
@@ -142,7 +143,7 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
         {
             "type", "H0", "direction", "magnetisation", "fieldTorque",
             "periodicShells", "wallImages", "reflections", "cutoff",
-            "checkCutoff", "nearRadius", "checkHeldPairs"
+            "cutoffEachImage", "checkCutoff", "nearRadius", "checkHeldPairs"
         }
     );
     // A cut-off beyond the nearest images needs the shells that hold it
