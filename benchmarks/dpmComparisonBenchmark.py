@@ -31,6 +31,9 @@ largest |x - x_exact|/l and |z - z_exact|, beside the mean speed times
 the run's time over l (the histories record the last step alone, which
 the timings leave out); and the held pairs' largest force error of a step
 against the exact per-sub-step sum (checkHeldPairs, in a run of its own).
+The cut-off's own force error against the direct sum over every pair
+(checkCutoff) at 3 000 fibers, with each wall image cut off with its
+fiber and by its own centre (cutoffEachImage, the scenes "each image").
 
 A benchmark, not a test: it prints figures and passes no verdict. The
 machine's other load moves the times; the ratios, measured in the same
@@ -64,21 +67,30 @@ MAGNETIC = ("{{ type magneticCharges; H0 1000; direction (0 0 1); "
             "magnetisation {{ type saturating; susceptibility 1000; "
             "saturation 1.7e6; }} fieldTorque true; periodicShells 0; "
             "wallImages true; reflections 1; cutoff {cutoff}; "
+            "cutoffEachImage {each}; checkCutoff {checkCutoff}; "
             "nearRadius {near}; checkHeldPairs {check}; }}")
 NEAR = 2 * LENGTH
-# Scene: contact, magnetic cut-off, nearRadius, subStepFibers, and the
-# scene whose path is exact for it
+# Scene: contact, magnetic cut-off, nearRadius, subStepFibers, the scene
+# whose path is exact for it, and whether each wall image is cut off by
+# its own centre
 SCENES = {
-    "hydrodynamics": ("{ type none; }", None, 0, "needing", None),
-    "+ roughContact": (CONTACT, None, 0, "needing", "+ roughContact, all"),
-    "+ roughContact, all": (CONTACT, None, 0, "all", None),
-    "+ magnetic 50 um": (CONTACT, 5e-5, 0, "needing", None),
+    "hydrodynamics": ("{ type none; }", None, 0, "needing", None, False),
+    "+ roughContact": (CONTACT, None, 0, "needing", "+ roughContact, all",
+                       False),
+    "+ roughContact, all": (CONTACT, None, 0, "all", None, False),
+    "+ magnetic 50 um": (CONTACT, 5e-5, 0, "needing", None, False),
     "+ magnetic 0.1 mm": (CONTACT, 1e-4, 0, "needing",
-                          "+ magnetic 0.1 mm, all"),
+                          "+ magnetic 0.1 mm, all", False),
     "+ magnetic 0.1 mm, held": (CONTACT, 1e-4, NEAR, "needing",
-                                "+ magnetic 0.1 mm, all"),
-    "+ magnetic 0.1 mm, all": (CONTACT, 1e-4, 0, "all", None),
+                                "+ magnetic 0.1 mm, all", False),
+    "+ magnetic 0.1 mm, all": (CONTACT, 1e-4, 0, "all", None, False),
+    "0.1 mm, each image": (CONTACT, 1e-4, 0, "needing", None, True),
+    "0.1 mm, held, each image": (CONTACT, 1e-4, NEAR, "needing", None,
+                                 True),
 }
+# The cut-off's force error against the direct sum, by image rule, at a
+# fiber count whose direct sum is affordable
+CUTOFF_CHECK_FIBERS = 3000
 COMPONENTS = ("magnetic", "contacts", "fiber solves", "tracking",
               "coupling and output")
 
@@ -122,13 +134,15 @@ def box_side(number):
             / VOLUME_FRACTION) ** (1 / 3)
 
 
-def fiber_run(name, scene, steps, number, check=False, layout=None):
+def fiber_run(name, scene, steps, number, check=False, layout=None,
+              check_cutoff=False):
     """A fiberFoam scene (on the processors of layout, if given): seconds
     per step, sub-steps per step (median), the cloud's seconds per step by
     component (means over the steps after the first), the pole-pole
     evaluations of the last step, and the held pairs' largest force error
-    (with check)."""
-    contact, cutoff, near, fibers, _ = SCENES[scene]
+    (with check) or the cut-off's against the direct sum (with
+    check_cutoff)."""
+    contact, cutoff, near, fibers, _, each = SCENES[scene]
     side = box_side(number)
     extra = [(PROPERTIES, "fibers/length", LENGTH),
              (PROPERTIES, "fibers/diameter", LENGTH / 10),
@@ -138,7 +152,9 @@ def fiber_run(name, scene, steps, number, check=False, layout=None):
              ("caseParameters", "Uwall", side)]
     if cutoff:
         extra.append((PROPERTIES, "magnetic", MAGNETIC.format(
-            cutoff=cutoff, near=near, check=str(check).lower())))
+            cutoff=cutoff, near=near, check=str(check).lower(),
+            each=str(each).lower(),
+            checkCutoff=str(check_cutoff).lower())))
     run(name, 16, steps, number, "twoWay", contact, side, extra,
         layout=layout)
     with open(os.path.join(case_dir(name), "log.fiberFoam")) as f:
@@ -151,7 +167,8 @@ def fiber_run(name, scene, steps, number, check=False, layout=None):
                         r"[^,\n]*(?:, and ([0-9.eE+-]+) of the pairs)?", log)
     evaluations = sum(float(c or 0) for c in counts[-1]) if counts else 0
     errors = [float(e) for e in re.findall(
-        r"held pairs' force error ([0-9.eE+-]+)", log)]
+        r"held pairs' force error ([0-9.eE+-]+)"
+        if check else r"cut-off \S+ m, force error ([0-9.eE+-]+)", log)]
     # The last step records every fiber's history: left out of the timing
     return (np.mean(step_times(log)[:-1]), np.median(sub) if sub else 1,
             parts, evaluations, max(errors) if errors else None)
@@ -227,6 +244,10 @@ def main():
         print(f"round {r + 1} of {args.rounds} done", flush=True)
     held = fiber_run("dpmHeldCheck", "+ magnetic 0.1 mm, held", 3,
                      args.fibers, check=True)[4]
+    cutoff_checks = {scene: fiber_run(f"dpmCutoffCheck{k}", scene, 3,
+                                      CUTOFF_CHECK_FIBERS, check_cutoff=True)
+                     for k, scene in enumerate(("+ magnetic 0.1 mm",
+                                                "0.1 mm, each image"))}
 
     us = 1e6
     step = np.median(dpm) / parcels
@@ -269,7 +290,7 @@ def main():
           "against the exact path")
     print(f"{'scene':>26} {'speed-up':>9} {'max |dx|/l':>11} "
           f"{'max |dz|':>9} {'mean |U| t/l':>13}")
-    for scene, (_, _, _, _, exact) in SCENES.items():
+    for scene, (_, _, _, _, exact, _) in SCENES.items():
         if exact:
             dx, dz = departure(names[scene], names[exact],
                                box_side(args.fibers))
@@ -281,6 +302,13 @@ def main():
     print(f"held pairs' largest force error of a step, over the largest "
           f"force: {held:.2e}" if held is not None else
           "held pairs' force error: not logged")
+    print(f"\nthe 0.1 mm cut-off's largest force error against the direct "
+          f"sum, over the largest force ({CUTOFF_CHECK_FIBERS} fibers, 3 "
+          "steps), and the evaluations of a step")
+    for scene, row in cutoff_checks.items():
+        rule = ("each image by its own centre" if SCENES[scene][5]
+                else "images with their fiber")
+        print(f"{rule:>30} {row[4]:.2e} {row[3]:.3e}")
     return 0
 
 

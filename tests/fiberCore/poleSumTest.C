@@ -669,17 +669,18 @@ TEST(periodicPoleSum, reflectionsConvergeToTheIndependentSum)
 // sum over the minimum images and their images (errors over the largest
 // force of the configuration), the error falls with the radius, and a
 // radius beyond every image gives the whole sum; the images far from
-// the walls drop out, and with them most evaluations
+// the walls drop out, and with them most evaluations (the errors of the
+// images with their fibers printed beside)
 TEST(periodicPoleSum, eachImageCutoffConvergesToTheWholeSum)
 {
     const Vector3d L(5e-4, 5e-4, 5e-4);
     const std::vector<double> radii{1.2, 1.5, 2, 2.4, 30};
-    std::vector<std::vector<double>> errors;
+    std::vector<std::vector<double>> errors, withFiberErrors;
     for (const unsigned seed : seeds)
     {
         const std::vector<magneticFiber> fibers =
             randomFibers(10, L, seed, true);
-        std::vector<double> e(radii.size(), 0);
+        std::vector<double> e(radii.size(), 0), ew(radii.size(), 0);
         double largest = 0;
         for (int i = 0; i < 10; ++i)
         {
@@ -703,6 +704,7 @@ TEST(periodicPoleSum, eachImageCutoffConvergesToTheWholeSum)
                     )
                 );
                 e[k] = std::max(e[k], (a.force - all.force).norm());
+                ew[k] = std::max(ew[k], (withFiber.force - all.force).norm());
                 if (k + 1 < radii.size())
                 {
                     EXPECT_LT(a.evaluations, withFiber.evaluations);
@@ -713,13 +715,20 @@ TEST(periodicPoleSum, eachImageCutoffConvergesToTheWholeSum)
                 }
             }
         }
-        for (double& x : e)
+        for (std::size_t k = 0; k < radii.size(); ++k)
         {
-            x /= largest;
+            e[k] /= largest;
+            ew[k] /= largest;
         }
         errors.push_back(e);
+        withFiberErrors.push_back(ew);
     }
-    std::vector<double> largest, median;
+    std::vector<double> largest, median, withFiberLargest, withFiberMedian;
+    tabulate
+    (
+        "cutoff/l, images with their fiber", radii, withFiberErrors,
+        withFiberLargest, withFiberMedian
+    );
     tabulate("cutoff/l, each image", radii, errors, largest, median);
     for (std::size_t r = 1; r < radii.size(); ++r)
     {

@@ -162,6 +162,17 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
             << settings_.cutoff << " m where there is one"
             << exit(FatalIOError);
     }
+    if
+    (
+        settings_.cutoffEachImage
+     && (settings_.cutoff == 0 || !settings_.wallImages)
+    )
+    {
+        WarningInFunction
+            << "cutoffEachImage true cuts the wall images off by their own"
+            << " centres, and here there is no cutoff or no wallImages:"
+            << " it changes nothing" << endl;
+    }
     if (checkHeldPairs_ && nearRadius_ == 0)
     {
         WarningInFunction
