@@ -116,9 +116,9 @@ struct magneticCharges
         double& stiffness
     );
 
-    //- Bound on the Jacobian of coulomb(a, b, radius) in r:
-    //  (mu0/4 pi)|q_a q_b| times 2/|r|^3 for balls apart, 1/R^3 where they
-    //  overlap (its largest value, at r = 0)
+    //- The norm of the Jacobian of coulomb(a, b, radius) in r:
+    //  (mu0/4 pi)|q_a q_b| times 2/|r|^3 for balls apart, continuous at
+    //  2R with the overlapping balls' slopes, up to 1/R^3 at r = 0
     static inline double pairStiffness
     (
         const magneticPole& a,
@@ -202,11 +202,16 @@ inline Eigen::Vector3d fiberCore::magneticCharges::coulomb
         stiffness = std::max(stiffness, 2*std::abs(cd3));
         return cd3*r;
     }
-    stiffness = std::max(stiffness, std::abs(c)/R3);
     // Overlapping balls: the force of the interaction energy
-    // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r
+    // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r; its
+    // Jacobian's norm, the larger of the radial and transverse slopes,
+    // meets Coulomb's 2|c|/|r|^3 at 2R and rises to |c|/R^3 at r = 0
     const double x = d/radius;
-    return c/R3*(1 - 9*x/16 + x*x*x/32)*r;
+    const double transverse = 1 - 9*x/16 + x*x*x/32;
+    const double radial = std::abs(1 - 9*x/8 + x*x*x/8);
+    stiffness =
+        std::max(stiffness, std::abs(c)/R3*std::max(radial, transverse));
+    return c/R3*transverse*r;
 }
 
 

@@ -6,7 +6,9 @@ processor boundary of a (2 1 1) decomposition and the cyclic faces. Serial
 and 'mpirun -np 2' histories of every fiber and step are compared:
 one-way coupled to 1e-12 relative, two-way coupled (solver tolerances
 1e-12) to 1e-8, and one-way with magnetic charges whose far pairs are held
-over the field torque's sub-steps (nearRadius) to 1e-12.
+over the field torque's sub-steps (nearRadius) to 1e-12, the wall images
+with their fibers or, within a cut-off, each by its own centre
+(cutoffEachImage).
 """
 
 import os
@@ -30,15 +32,18 @@ HELD_MAGNETIC = ("{ type magneticCharges; H0 3000; direction (0 0 1); "
                  "magnetisation { type saturating; susceptibility 1000; "
                  "saturation 1.7e6; } fieldTorque true; periodicShells 1; "
                  "wallImages true; nearRadius 2e-4; }")
+EACH_IMAGE = HELD_MAGNETIC[:-1] + "cutoff 4e-4; cutoffEachImage true; }"
 SCENES = {"oneWay": ("oneWay", 1e-12, []),
           "twoWay": ("twoWay", 1e-8, []),
           "oneWay, magnetic pairs held over sub-steps":
-          ("oneWay", 1e-12, [(PROPERTIES, "magnetic", HELD_MAGNETIC)])}
+          ("oneWay", 1e-12, [(PROPERTIES, "magnetic", HELD_MAGNETIC)]),
+          "oneWay, held, each wall image by its own centre":
+          ("oneWay", 1e-12, [(PROPERTIES, "magnetic", EACH_IMAGE)])}
 
 
 def history(scene, parallel):
     coupling, _, extra = SCENES[scene]
-    name = (f"{scene.split(',')[0]}{'Held' if extra else ''}_"
+    name = (f"scene{list(SCENES).index(scene)}_"
             f"{'parallel' if parallel else 'serial'}")
     case = make_case(
         os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),

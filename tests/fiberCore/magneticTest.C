@@ -67,10 +67,31 @@ TEST(magneticCharges, meetingPolesPullAsOverlappingBalls)
             {Vector3d(d, 0, 0), qa}, {Vector3d::Zero(), qb}, R
         );
         EXPECT_LE(slope, bound*(1 + 1e-6)) << "x " << x;
-        EXPECT_LE(std::abs(force(d))/d, bound) << "x " << x;  // transverse
+        EXPECT_LE(std::abs(force(d))/d, bound*(1 + 1e-12)) << "x " << x;
     }
     EXPECT_NEAR(force(2*R)/(c/(4*R*R)), 1, 1e-14);
     EXPECT_NEAR(force(2*R*(1 - 1e-9))/force(2*R*(1 + 1e-9)), 1, 1e-8);
+    // The bound is the Jacobian's norm: continuous where the balls meet
+    // (a step limit that jumped there would turn on round-off), the
+    // largest slope at r = 0
+    auto bound = [&](const double d)
+    {
+        return magneticCharges::pairStiffness
+        (
+            {Vector3d(d, 0, 0), qa}, {Vector3d::Zero(), qb}, R
+        );
+    };
+    EXPECT_NEAR(bound(2*R*(1 - 1e-12))/bound(2*R*(1 + 1e-12)), 1, 1e-9);
+    EXPECT_NEAR(bound(0)/(std::abs(c)/(R*R*R)), 1, 1e-14);
+    for (const double x : {0.3, 1.2, 1.8, 2.5})
+    {
+        const double d = x*R, h = 1e-6*R;
+        const double slope = std::abs(force(d + h) - force(d - h))/(2*h);
+        EXPECT_NEAR
+        (
+            bound(d), std::max(slope, std::abs(force(d))/d), 1e-6*bound(d)
+        ) << "x " << x;
+    }
     EXPECT_NEAR(force(3*R)/(c/(9*R*R)), 1, 1e-14);
     EXPECT_EQ(force(0), 0);
     double largest = 0;
