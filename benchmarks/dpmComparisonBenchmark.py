@@ -26,11 +26,12 @@ compiled here as the library is (-O3); the update's time over its
 evaluations is printed as a multiple of that.
 
 What the approximations cost: every fiber's position and axis after the
-steps against the exact path's (subStepFibers all, nearRadius 0), as the
-largest |x - x_exact|/l and |z - z_exact|, beside the mean speed times
-the run's time over l (the histories record the last step alone, which
-the timings leave out); and the held pairs' largest force error of a step
-against the exact per-sub-step sum (checkHeldPairs, in a run of its own).
+steps against the exact path's (subStepFibers all, nearRadius 0, the
+wall images with their fibers), as the largest |x - x_exact|/l and
+|z - z_exact|, beside the mean speed times the run's time over l (the
+histories record the last step alone, which the timings leave out); and
+the held pairs' largest force error of a step against the exact
+per-sub-step sum (checkHeldPairs, in runs of their own, by image rule).
 The cut-off's own force error against the direct sum over every pair
 (checkCutoff) at 3 000 fibers, with each wall image cut off with its
 fiber and by its own centre (cutoffEachImage, the scenes "each image").
@@ -84,9 +85,10 @@ SCENES = {
     "+ magnetic 0.1 mm, held": (CONTACT, 1e-4, NEAR, "needing",
                                 "+ magnetic 0.1 mm, all", False),
     "+ magnetic 0.1 mm, all": (CONTACT, 1e-4, 0, "all", None, False),
-    "0.1 mm, each image": (CONTACT, 1e-4, 0, "needing", None, True),
-    "0.1 mm, held, each image": (CONTACT, 1e-4, NEAR, "needing", None,
-                                 True),
+    "0.1 mm, each image": (CONTACT, 1e-4, 0, "needing",
+                           "+ magnetic 0.1 mm, all", True),
+    "0.1 mm, held, each image": (CONTACT, 1e-4, NEAR, "needing",
+                                 "+ magnetic 0.1 mm, all", True),
 }
 # The cut-off's force error against the direct sum, by image rule, at a
 # fiber count whose direct sum is affordable
@@ -242,8 +244,10 @@ def main():
             fibers[scene].append(fiber_run(names[scene], scene, args.steps,
                                            args.fibers))
         print(f"round {r + 1} of {args.rounds} done", flush=True)
-    held = fiber_run("dpmHeldCheck", "+ magnetic 0.1 mm, held", 3,
-                     args.fibers, check=True)[4]
+    held = {scene: fiber_run(f"dpmHeldCheck{k}", scene, 3, args.fibers,
+                             check=True)[4]
+            for k, scene in enumerate(("+ magnetic 0.1 mm, held",
+                                       "0.1 mm, held, each image"))}
     cutoff_checks = {scene: fiber_run(f"dpmCutoffCheck{k}", scene, 3,
                                       CUTOFF_CHECK_FIBERS, check_cutoff=True)
                      for k, scene in enumerate(("+ magnetic 0.1 mm",
@@ -299,9 +303,10 @@ def main():
                 [r[0] for r in fibers[scene]])
             print(f"{scene:>26} {speed:9.2f} {dx:11.2e} {dz:9.2e} "
                   f"{moved:13.3f}")
-    print(f"held pairs' largest force error of a step, over the largest "
-          f"force: {held:.2e}" if held is not None else
-          "held pairs' force error: not logged")
+    for scene, error in held.items():
+        print(f"{scene}: held pairs' largest force error of a step, over "
+              f"the largest force: {error:.2e}" if error is not None else
+              f"{scene}: held pairs' force error not logged")
     print(f"\nthe 0.1 mm cut-off's largest force error against the direct "
           f"sum, over the largest force ({CUTOFF_CHECK_FIBERS} fibers, 3 "
           "steps), and the evaluations of a step")

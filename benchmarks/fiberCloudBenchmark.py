@@ -17,12 +17,14 @@ apart held over the sub-steps; one-way, 1 %, the box grown with N), the
 cloud's time per fiber-step against N, the sub-stepping fibers' mean
 solves in the last step, the fitted exponent, and the memory per fiber:
 the solver's peak resident memory over that of the same case without
-fibers, over N.
+fibers, over N; with --each-image, each wall image cut off by its own
+centre (cutoffEachImage).
 
 A benchmark, not a test: it prints figures and passes no verdict.
 
 Usage: benchmarks/fiberCloudBenchmark.py [--cells 16] [--steps 20]
-           [--numbers 1000 10000 100000] [--contacts | --scale]
+           [--numbers 1000 10000 100000] [--contacts | --scale
+           [--each-image]]
 """
 
 import argparse
@@ -107,6 +109,8 @@ def main():
 
     parser.add_argument("--contacts", action="store_true")
     parser.add_argument("--scale", action="store_true")
+    parser.add_argument("--each-image", action="store_true",
+                        help="with --scale: cutoffEachImage true")
     args = parser.parse_args()
     if args.contacts:
         return contact_scaling(args)
@@ -179,8 +183,12 @@ def mean_solves(name):
 
 def full_scaling(args):
     """Full physics against N at 1 %: time and memory per fiber."""
+    magnetic = (MAGNETIC[:-1] + "cutoffEachImage true; }"
+                if args.each_image else MAGNETIC)
     print(f"full physics, one-way, volume fraction 1%, {args.cells}^3 "
-          f"cells, {args.steps} steps")
+          f"cells, {args.steps} steps"
+          + (", each wall image by its own centre" if args.each_image
+             else ""))
     print(f"{'fibers':>8} {'box [um]':>9} {'sub-steps':>9} {'solves':>7} "
           f"{'cloud us/fiber-step':>20} {'us/fiber-sub-step':>18} "
           f"{'memory/fiber [B]':>17}")
@@ -191,7 +199,7 @@ def full_scaling(args):
         for n in (0, number):
             cloud, _, sub = run(
                 f"S{number}_{n}", args.cells, args.steps, n, "oneWay",
-                CONTACT, side, [(PROPERTIES, "magnetic", MAGNETIC)],
+                CONTACT, side, [(PROPERTIES, "magnetic", magnetic)],
                 peak_memory=True)
             memory.append(peak_memory(os.path.join(HERE, "runs",
                                                    f"S{number}_{n}")))

@@ -165,13 +165,14 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
     if
     (
         settings_.cutoffEachImage
-     && (settings_.cutoff == 0 || !settings_.wallImages)
+     && (!settings_.wallImages || (settings_.cutoff == 0 && nearRadius_ == 0))
     )
     {
         WarningInFunction
-            << "cutoffEachImage true cuts the wall images off by their own"
-            << " centres, and here there is no cutoff or no wallImages:"
-            << " it changes nothing" << endl;
+            << "cutoffEachImage true takes the wall images by their own"
+            << " centres into the cutoff and the nearRadius split, and here"
+            << " there are no wallImages, or neither a cutoff nor a"
+            << " nearRadius: it changes nothing" << endl;
     }
     if (checkHeldPairs_ && nearRadius_ == 0)
     {
