@@ -116,9 +116,10 @@ struct magneticCharges
         double& stiffness
     );
 
-    //- The norm of the Jacobian of coulomb(a, b, radius) in r:
-    //  (mu0/4 pi)|q_a q_b| times 2/|r|^3 for balls apart, continuous at
-    //  2R with the overlapping balls' slopes, up to 1/R^3 at r = 0
+    //- Bound on the Jacobian of coulomb(a, b, radius) in r:
+    //  (mu0/4 pi)|q_a q_b| times 2/|r|^3, capped at 1/R^3 (the largest
+    //  slope of overlapping balls, at r = 0): continuous, and above the
+    //  overlapping balls' slopes
     static inline double pairStiffness
     (
         const magneticPole& a,
@@ -203,15 +204,13 @@ inline Eigen::Vector3d fiberCore::magneticCharges::coulomb
         return cd3*r;
     }
     // Overlapping balls: the force of the interaction energy
-    // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r; its
-    // Jacobian's norm, the larger of the radial and transverse slopes,
-    // meets Coulomb's 2|c|/|r|^3 at 2R and rises to |c|/R^3 at r = 0
-    const double x = d/radius;
-    const double transverse = 1 - 9*x/16 + x*x*x/32;
-    const double radial = std::abs(1 - 9*x/8 + x*x*x/8);
-    stiffness =
-        std::max(stiffness, std::abs(c)/R3*std::max(radial, transverse));
-    return c/R3*transverse*r;
+    // c/R [6/5 - x^2/2 + 3x^3/16 - x^5/160], x = d/R, over r. Its slopes
+    // stay below Coulomb's bound 2|c|/|r|^3 carried on inwards and capped
+    // at their largest, |c|/R^3 at r = 0: continuous at 2R, and as wide a
+    // margin as the bound for balls apart where several poles overlap
+    const double x = d/radius, x3 = x*x*x;
+    stiffness = std::max(stiffness, std::abs(c)/R3*(x3 > 2 ? 2/x3 : 1));
+    return c/R3*(1 - 9*x/16 + x3/32)*r;
 }
 
 

@@ -71,9 +71,9 @@ TEST(magneticCharges, meetingPolesPullAsOverlappingBalls)
     }
     EXPECT_NEAR(force(2*R)/(c/(4*R*R)), 1, 1e-14);
     EXPECT_NEAR(force(2*R*(1 - 1e-9))/force(2*R*(1 + 1e-9)), 1, 1e-8);
-    // The bound is the Jacobian's norm: continuous where the balls meet
-    // (a step limit that jumped there would turn on round-off), the
-    // largest slope at r = 0
+    // The bound is Coulomb's 2|c|/d^3 capped at the largest slope |c|/R^3:
+    // continuous where the balls meet (a step limit that jumped there
+    // would turn on round-off), above every slope of the overlap
     auto bound = [&](const double d)
     {
         return magneticCharges::pairStiffness
@@ -83,13 +83,13 @@ TEST(magneticCharges, meetingPolesPullAsOverlappingBalls)
     };
     EXPECT_NEAR(bound(2*R*(1 - 1e-12))/bound(2*R*(1 + 1e-12)), 1, 1e-9);
     EXPECT_NEAR(bound(0)/(std::abs(c)/(R*R*R)), 1, 1e-14);
-    for (const double x : {0.3, 1.2, 1.8, 2.5})
+    for (const double x : {0.3, 1.2, 1.3, 1.8, 2.5})
     {
-        const double d = x*R, h = 1e-6*R;
-        const double slope = std::abs(force(d + h) - force(d - h))/(2*h);
+        const double d = x*R;
         EXPECT_NEAR
         (
-            bound(d), std::max(slope, std::abs(force(d))/d), 1e-6*bound(d)
+            bound(d), std::abs(c)*std::min(2/(d*d*d), 1/(R*R*R)),
+            1e-14*bound(d)
         ) << "x " << x;
     }
     EXPECT_NEAR(force(3*R)/(c/(9*R*R)), 1, 1e-14);
