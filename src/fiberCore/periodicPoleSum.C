@@ -494,20 +494,14 @@ void fiberCore::periodicPoleSum::setFibers
     indexOf_.clear();
     for (std::size_t j = 0; j < fibers_.size(); ++j)
     {
-        const magneticFiber& f = fibers_[j];
-        for
-        (
-            const magneticPole& p
-          : magneticCharges::poles
-            (
-                f.centre, f.axis, f.length, f.diameter, settings_.M,
-                settings_.eH
-            )
-        )
-        {
-            realPoles_.push_back({p.position - f.centre, p.charge});
-        }
         addSourcesOf(fibers_[j], true, sources_, shifts_, first_);
+        for (int b = 0; b < 2; ++b)
+        {
+            realPoles_.push_back
+            (
+                sources_[first_[nRanges*j + nKinds*b + real_]]
+            );
+        }
         indexOf_[fibers_[j].id] = j;
     }
     first_.push_back(sources_.size());

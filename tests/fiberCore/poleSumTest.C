@@ -675,54 +675,56 @@ TEST(periodicPoleSum, eachImageCutoffConvergesToTheWholeSum)
 {
     const Vector3d L(5e-4, 5e-4, 5e-4);
     const std::vector<double> radii{1.2, 1.5, 2, 2.4, 30};
-    std::vector<std::vector<double>> errors, withFiberErrors;
+    const auto whole = [&](const std::vector<magneticFiber>& fibers, int i)
+    {
+        return productionAction(fibers, i, L, settings(0, true, 1)).force;
+    };
+    const auto byRule = [](const bool each)
+    {
+        return [each](const double r)
+        {
+            return settings(0, true, 1, r*l, each);
+        };
+    };
+    const std::vector<std::vector<double>> errors =
+        forceErrorsOverSeeds(10, L, radii, whole, byRule(true));
+    const std::vector<std::vector<double>> withFiberErrors =
+        forceErrorsOverSeeds(10, L, radii, whole, byRule(false));
+
+    // Fewer evaluations below every image's reach, all of them beyond
     for (const unsigned seed : seeds)
     {
         const std::vector<magneticFiber> fibers =
             randomFibers(10, L, seed, true);
-        std::vector<double> e(radii.size(), 0), ew(radii.size(), 0);
-        double largest = 0;
         for (int i = 0; i < 10; ++i)
         {
-            const poleAction all
-            (
+            const long all =
                 productionAction(fibers, i, L, settings(0, true, 1))
-            );
-            largest = std::max(largest, all.force.norm());
+               .evaluations;
             for (std::size_t k = 0; k < radii.size(); ++k)
             {
-                const poleSumSettings s
-                (
-                    settings(0, true, 1, radii[k]*l, true)
-                );
-                const poleAction a(productionAction(fibers, i, L, s));
-                const poleAction withFiber
-                (
-                    productionAction
-                    (
-                        fibers, i, L, settings(0, true, 1, radii[k]*l)
-                    )
-                );
-                e[k] = std::max(e[k], (a.force - all.force).norm());
-                ew[k] = std::max(ew[k], (withFiber.force - all.force).norm());
+                const long each =
+                    productionAction(fibers, i, L, byRule(true)(radii[k]))
+                   .evaluations;
                 if (k + 1 < radii.size())
                 {
-                    EXPECT_LT(a.evaluations, withFiber.evaluations);
+                    EXPECT_LT
+                    (
+                        each,
+                        productionAction
+                        (
+                            fibers, i, L, byRule(false)(radii[k])
+                        ).evaluations
+                    );
                 }
                 else
                 {
-                    EXPECT_EQ(a.evaluations, all.evaluations);
+                    EXPECT_EQ(each, all);
                 }
             }
         }
-        for (std::size_t k = 0; k < radii.size(); ++k)
-        {
-            e[k] /= largest;
-            ew[k] /= largest;
-        }
-        errors.push_back(e);
-        withFiberErrors.push_back(ew);
     }
+
     std::vector<double> largest, median, withFiberLargest, withFiberMedian;
     tabulate
     (
