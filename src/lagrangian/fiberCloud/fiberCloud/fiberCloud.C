@@ -626,6 +626,33 @@ void Foam::fiberCloud::addStress
 }
 
 
+void Foam::fiberCloud::sampleFlowProfile()
+{
+    const label nz = box_.n()[2], perLayer = box_.n()[0]*box_.n()[1];
+    List<vector> sums(nz, Zero);
+    forAll(U_, celli)
+    {
+        sums[box_.cellIndex(celli)/perLayer] += U_[celli];
+    }
+    Pstream::listCombineGather(sums, plusEqOp<vector>());
+    Pstream::listCombineScatter(sums);
+    std::vector<Eigen::Vector3d> layers;
+    for (const vector& sum : sums)
+    {
+        layers.push_back(toEigen(sum/perLayer));
+    }
+    const FixedList<vector, 2> walls(meanWallVelocities());
+    flowProfile_.reset
+    (
+        new fiberCore::gapProfile
+        (
+            box_.zMin(), box_.L().z(), toEigen(walls[0]), layers,
+            toEigen(walls[1])
+        )
+    );
+}
+
+
 void Foam::fiberCloud::orderByPosition()
 {
     const fiberCore::vector3 origin(toEigen(box_.origin()));
@@ -997,6 +1024,7 @@ void Foam::fiberCloud::evolve()
     const clockValue start(clockValue::now());
 
     orderByPosition();
+    sampleFlowProfile();
     coupling_->clear();
     if (stress_.valid())
     {

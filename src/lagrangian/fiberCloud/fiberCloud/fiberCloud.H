@@ -64,6 +64,7 @@ SourceFiles
 #include "fiberStress.H"
 #include "cloudTimes.H"
 #include "fiberStep.H"
+#include "gapProfile.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -143,6 +144,9 @@ private:
         //- The walls' velocities (bottom, top) and their shear rate
         FixedList<vector, 2> wallVelocities_;
         scalar shearRate_;
+
+        //- The fluid's velocity profile across the gap, this step
+        autoPtr<fiberCore::gapProfile> flowProfile_;
 
         //- The cloud's state beyond the fiber fields, written with every
         //  write time (<time>/uniform/<name>State) for exact restarts: the
@@ -235,6 +239,10 @@ private:
         //  the pair updates, in blocks rather than rows
         void orderByPosition();
 
+        //- The fluid's plane averages over the layers of cells, between
+        //  the walls' velocities
+        void sampleFlowProfile();
+
         //- A fiber's own step limit, at the sub-step fraction
         scalar fiberStepLimit(const fiberParticle& p) const;
 
@@ -307,6 +315,12 @@ public:
             const FixedList<vector, 2>& wallVelocities() const
             {
                 return wallVelocities_;
+            }
+
+            //- The fluid's velocity profile across the gap, this step
+            const fiberCore::gapProfile& flowProfile() const
+            {
+                return flowProfile_();
             }
             scalar magnetisation() const
             {

@@ -243,26 +243,23 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     // Each fiber's reach e, so that a pair may come within range within
     // the step only where its centres are within base + e_a + e_b: by the
     // speeds, pairClosing(a, b) <= closing(a) + closing(b); or by the
-    // slips from the walls' Couette flow u_w, as two bodies' relative
-    // speed is at most their slips plus u_w's difference between them, at
-    // most the walls' shear G times their distance r:
+    // slips from the fluid's profile across the gap u_f (the walls'
+    // Couette flow once developed, the flow starting up from rest before),
+    // as two bodies' relative speed is at most their slips plus u_f's
+    // difference between them, at most its slope G times their distance r:
     // r < l + D + range + dt (slip_a + slip_b + settling + turn_a + turn_b)
     //   + G dt r.
     // The bound with the shorter mean search is taken
-    const FixedList<vector, 2>& walls = cloud_.wallVelocities();
-    const scalar G = mag(walls[1] - walls[0])/cloud_.box().L().z();
+    const fiberCore::gapProfile& flow = cloud_.flowProfile();
+    const scalar G = flow.slope();
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
     const scalar always = l + D + max(range, engaged);
     const scalar sheared = G*dt < 1 ? 1/(1 - G*dt) : 0;
     auto slipReach = [&](const fiberCore::bodyState& b)
     {
-        const scalar z =
-            (b.centre(2) - cloud_.box().zMin())/cloud_.box().L().z();
-        const fiberCore::vector3 u
-        (
-            toEigen((1 - z)*walls[0] + z*walls[1])
-        );
-        return sheared*dt*((b.v - u).norm() + 0.5*settling + halfTurn(b));
+        return
+            sheared*dt
+           *((b.v - flow(b.centre(2))).norm() + 0.5*settling + halfTurn(b));
     };
     const label nLocal = mine.size();
     const scalar n = max(returnReduce(nLocal, sumOp<label>()), 1);
