@@ -42,13 +42,17 @@ fiberCore::gapProfile::gapProfile
     }
     z_.push_back(zMin + height);
     u_.push_back(top);
-    for (std::size_t k = 1; k < z_.size(); ++k)
-    {
-        slope_ = std::max
-        (
-            slope_, (u_[k] - u_[k - 1]).norm()/(z_[k] - z_[k - 1])
-        );
-    }
+    slope_ = slope(z_.front(), z_.back());
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+std::size_t fiberCore::gapProfile::piece(const double z) const
+{
+    const std::size_t k =
+        std::upper_bound(z_.begin(), z_.end(), z) - z_.begin();
+    return std::min(std::max<std::size_t>(k, 1), z_.size() - 1);
 }
 
 
@@ -64,10 +68,23 @@ Eigen::Vector3d fiberCore::gapProfile::operator()(const double z) const
     {
         return u_.back();
     }
-    const std::size_t k =
-        std::upper_bound(z_.begin(), z_.end(), z) - z_.begin();
+    const std::size_t k = piece(z);
     const double w = (z - z_[k - 1])/(z_[k] - z_[k - 1]);
     return (1 - w)*u_[k - 1] + w*u_[k];
+}
+
+
+double fiberCore::gapProfile::slope(const double z0, const double z1) const
+{
+    double steepest = 0;
+    for (std::size_t k = piece(z0); k <= piece(z1); ++k)
+    {
+        steepest = std::max
+        (
+            steepest, (u_[k] - u_[k - 1]).norm()/(z_[k] - z_[k - 1])
+        );
+    }
+    return steepest;
 }
 
 

@@ -18,7 +18,9 @@ Description
     other no faster than s_a + s_b + slope r at centre distance r. In
     Couette flow it is the walls' profile and its slope their shear rate;
     in a flow starting up from rest it follows the fluid where the walls'
-    profile does not.
+    profile does not. slope(z0, z1) is the largest slope of the pieces
+    that overlap [z0, z1]: the fluid's shear across a body there (near a
+    wall that starts moving, far above the walls' shear rate).
 
 SourceFiles
     gapProfile.C
@@ -46,6 +48,13 @@ class gapProfile
         double slope_;
 
 
+    // Private member functions
+
+        //- The piece holding height z: between nodes k - 1 and k (the
+        //  first or the last beyond the walls)
+        std::size_t piece(double z) const;
+
+
 public:
 
     // Constructors
@@ -69,6 +78,9 @@ public:
 
         //- The largest |du/dz|
         double slope() const { return slope_; }
+
+        //- The largest |du/dz| of the pieces overlapping [z0, z1]
+        double slope(double z0, double z1) const;
 };
 
 

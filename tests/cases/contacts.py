@@ -39,6 +39,17 @@
      take them, 1.3e-2). The sub-stepping fibers solve at 0.53 of the
      sub-steps (tolerance 0.75); in one run its cloud took 2.33 s against
      the every-fiber path's 4.37 s (not checked: timing).
+  6. A flow starting up from rest in a tall gap (1.85 mm, walls 18.5 mm/s
+     apart, 1 %): the contact search reaches by the fibers' motion
+     relative to the fluid's own profile across the gap, not to the walls'
+     Couette flow the fluid has not reached yet, so from the second step
+     on it reaches at most 1.5 times as far as in the last (measured
+     1.54, 1.38, 1.29 ... 1.28 l: 1.2; against the Couette flow 3.88,
+     1.99, 1.34 ... 1.34 l, 2.9 times); on two processors, the gap's
+     layers split between them, the reaches are the serial ones. Fibers
+     at rest near the moving wall turn at its fluid's shear, not the
+     walls' shear rate: the first step's overlap stays within 3
+     roughnesses (measured 1.72; 4.59 with the walls' shear rate).
 """
 
 import os
@@ -72,6 +83,15 @@ SUB_STEP_DEPARTURE = 1e-3
 OWN_MULTIPLES_END = 0.1
 OWN_MULTIPLES_SHARE = 0.75
 OWN_MULTIPLES_DEPARTURE = 5e-2
+# The start-up scene of 6.: the gap, and the most its contact search may
+# reach from the second step on over the last step's
+START_UP_GAP = 1.85e-3
+START_UP_REACH = 1.5
+# Its roughness over D, and the deepest overlap it may reach, in
+# roughnesses (measured 1.72; with the walls' shear rate as the turning of
+# fibers at rest near the moving wall, 4.59)
+START_UP_ROUGHNESS_OVER_D = 0.05
+START_UP_OVERLAP = 3
 CONTACT = ("{ type roughContact; roughness %g; friction 0.3; "
            "frictionLaw coulomb; lubrication %s; outerGap %g; "
            "referenceVelocity %g; }")
@@ -312,9 +332,60 @@ def own_multiples():
     return ok
 
 
+def start_up_reaches(name, extra=()):
+    """The tall gap from rest: the contact search's reach [l] per step, and
+    the smallest gap over the roughness."""
+    side = 8e-5
+    case = make_case(
+        os.path.join(HERE, "fiberBox"), os.path.join(HERE, "runs", name),
+        [("caseParameters", "Lx", side), ("caseParameters", "Ly", side),
+         ("caseParameters", "Lz", START_UP_GAP),
+         ("caseParameters", "Uwall", 10 * START_UP_GAP),
+         ("caseParameters", "nx", 2), ("caseParameters", "ny", 2),
+         ("caseParameters", "nz", 32),
+         (PROPERTIES, "fibers/length", 2e-5),
+         (PROPERTIES, "fibers/diameter", 2e-6),
+         (PROPERTIES, "initialFibers",
+          "{ type random; volumeFraction 0.01; seed 3; }"),
+         (PROPERTIES, "contact",
+          CONTACT % (START_UP_ROUGHNESS_OVER_D * 2e-6, "reynolds", 1e-6, 0)),
+         (PROPERTIES, "bodyForce/type", "none"),
+         ("controlDict", "endTime", 0.03),
+         ("controlDict", "writeInterval", 1000)] + list(extra))
+    if extra:
+        run_parallel(case, 2)
+    else:
+        run_solver(case)
+    log = os.path.join(case, "log.fiberFoam")
+    with open(log) as f:
+        reaches = [float(r) for r in re.findall(
+            r"search out to ([0-9.eE+-]+) l", f.read())]
+    return reaches, smallest_gaps(log)[0].min() / START_UP_ROUGHNESS_OVER_D
+
+
+def start_up():
+    """A tall gap starting up from rest: the search stays short, and two
+    processors splitting the gap's layers search alike."""
+    reaches, gap = start_up_reaches("startUp")
+    split, _ = start_up_reaches(
+        "startUp_2", [("decomposeParDict", "numberOfSubdomains", 2),
+                      ("decomposeParDict", "coeffs/n", "(1 1 2)")])
+    ratio = max(reaches[1:]) / reaches[-1] if len(reaches) > 2 else np.inf
+    ok = (bool(ratio <= START_UP_REACH) and split == reaches
+          and gap > -START_UP_OVERLAP)
+    print(f"start-up in a {1e3 * START_UP_GAP:g} mm gap: the contact search "
+          f"out to {', '.join(f'{r:.3g}' for r in reaches)} l, from the "
+          f"second step at most {ratio:.3g} times the last (tolerance "
+          f"{START_UP_REACH:g}); on two processors "
+          f"{'the same' if split == reaches else split}; overlaps at most "
+          f"{max(-gap, 0):.3g} roughnesses (tolerance {START_UP_OVERLAP:g}): "
+          f"{'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
     results = [collision(), magnetic_pack(), too_stiff(),
-               only_needing_sub_steps(), own_multiples()]
+               only_needing_sub_steps(), own_multiples(), start_up()]
     print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
     return 0 if all(results) else 1
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 using namespace fiberCore;
@@ -52,7 +53,7 @@ TEST(gapProfile, slopeBoundsEveryPairAndTheSteepestPieceReachesIt)
         layers.push_back
         (
             top*std::exp(-8*depth)
-          + 1e-3*Eigen::Vector3d(uniform(random), uniform(random), 0)
+          + 1e-4*Eigen::Vector3d(uniform(random), uniform(random), 0)
         );
     }
     const gapProfile u(zMin, H, bottom, layers, top);
@@ -82,6 +83,13 @@ TEST(gapProfile, slopeBoundsEveryPairAndTheSteepestPieceReachesIt)
         largest = std::max(largest, ratio);
     }
     EXPECT_GT(largest, 0.5*u.slope());
+    // Across a body: the steepest piece it overlaps, the walls' at the top
+    EXPECT_EQ(u.slope(zMin + H - half, zMin + 2*H), u.slope());
+    EXPECT_EQ(u.slope(zMin - H, zMin + H), u.slope());
+    const double middle = u.slope(zMin + 0.45*H, zMin + 0.55*H);
+    EXPECT_LT(middle, 0.2*u.slope());
+    EXPECT_GT(middle, 0);
+    EXPECT_LE(u.slope(zMin + 0.47*H, zMin + 0.53*H), middle);
 }
 
 

@@ -641,13 +641,12 @@ void Foam::fiberCloud::sampleFlowProfile()
     {
         layers.push_back(toEigen(sum/perLayer));
     }
-    const FixedList<vector, 2> walls(meanWallVelocities());
     flowProfile_.reset
     (
         new fiberCore::gapProfile
         (
-            box_.zMin(), box_.L().z(), toEigen(walls[0]), layers,
-            toEigen(walls[1])
+            box_.zMin(), box_.L().z(), toEigen(wallVelocities_[0]), layers,
+            toEigen(wallVelocities_[1])
         )
     );
 }

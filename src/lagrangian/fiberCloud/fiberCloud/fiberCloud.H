@@ -9,7 +9,10 @@ Class
     Foam::fiberCloud
 
 Description
-    The cloud of rigid fibers in the shear box. Each time step, evolve():
+    The cloud of rigid fibers in the shear box. Each time step, evolve()
+    orders the fibers by position, takes the fluid's velocity profile
+    across the gap (its plane averages, the contact search's reference
+    flow), and:
 
     1. samples the fluid at every fiber centre (velocity and its gradient,
        with the selected sampling);

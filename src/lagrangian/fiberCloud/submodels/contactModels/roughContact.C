@@ -207,9 +207,10 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     // step limit; a lone contact's limit holds where one may form within
     // the fluid step at the bodies' present speeds (two bodies': their
     // relative speed), or at the speed the body force drives them to
-    // (fibers that start at rest and settle), or at the walls' shear rate
-    // across the fiber and turning it (fibers that start at rest in the
-    // shear)
+    // (fibers that start at rest and settle), or at the shear across the
+    // fiber turning it (fibers that start at rest in the shear): the
+    // walls' shear rate, or near a wall that starts moving the steeper
+    // slope of the fluid's profile across the gap that the fiber overlaps
     const scalar engaged = 2*parameters_.roughness;
     const scalar dt = cloud_.mesh().time().deltaTValue();
     const fiberCore::vector3 along(0, 0, 1);
@@ -218,10 +219,16 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         fiberCore::spheroidDrag(shape_, cloud_.fluidViscosity())
        .translation(along)*along
     );
+    const fiberCore::gapProfile& flow = cloud_.flowProfile();
     const scalar shearRate = cloud_.shearRate();
     auto halfTurn = [&](const fiberCore::bodyState& b)
     {
-        return 0.5*(b.length + b.diameter)*max(b.omega.norm(), shearRate);
+        const scalar half = 0.5*(b.length + b.diameter);
+        const scalar z = b.centre(2);
+        return half*max
+        (
+            b.omega.norm(), max(shearRate, flow.slope(z - half, z + half))
+        );
     };
     // How far a body may close on a wall within the step, and two bodies
     // on each other: by their relative velocity, which in a sheared pack
@@ -250,7 +257,6 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     // r < l + D + range + dt (slip_a + slip_b + settling + turn_a + turn_b)
     //   + G dt r.
     // The bound with the shorter mean search is taken
-    const fiberCore::gapProfile& flow = cloud_.flowProfile();
     const scalar G = flow.slope();
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
     const scalar always = l + D + max(range, engaged);
