@@ -13,7 +13,9 @@ from the cloud's time with contacts minus without, per fiber and cloud
 sub-step, and the fitted exponent of cost against N (1 for a cell list).
 With --scale: the full physics (hydrodynamics, roughContact, magnetic
 charges with wall images, a 50 um cut-off and the pairs 40 um or more
-apart held over the sub-steps; one-way, 1 %, the box grown with N), the
+apart held over the sub-steps; one-way, 1 %, the box grown with N, the
+fluid in Couette flow from the start, so that every box measures the
+developed shear rather than its own start-up from rest), the
 cloud's time per fiber-step against N, the sub-stepping fibers' mean
 solves in the last step, the fitted exponent, and the memory per fiber:
 the solver's peak resident memory over that of the same case without
@@ -35,7 +37,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["FIBERFOAM_DIR"], "python"))
-from fiberfoam.cases import make_case, run_parallel, run_solver  # noqa: E402
+from fiberfoam.cases import (  # noqa: E402
+    make_case, run_parallel, run_solver, set_linear_couette)
 from fiberfoam.foamFields import run as foam_run  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -55,11 +58,13 @@ def step_times(log):
 
 
 def run(name, cells, steps, number, coupling, contact="{ type none; }",
-        side=1e-3, extra=(), peak_memory=False, layout=None):
+        side=1e-3, extra=(), peak_memory=False, layout=None,
+        developed=False):
     """Run the scene; the cloud's time over the steps after the first, the
     whole time over them, and the last step's sub-steps. With peak_memory
     the solver's peak resident memory [kB] goes to log.peakMemory; with a
-    layout (nx, ny, nz) it runs on that many processors."""
+    layout (nx, ny, nz) it runs on that many processors; developed starts
+    the fluid in Couette flow rather than at rest."""
     entries = [
         ("caseParameters", "Lx", side), ("caseParameters", "Ly", side),
         ("caseParameters", "Lz", side),
@@ -83,6 +88,8 @@ def run(name, cells, steps, number, coupling, contact="{ type none; }",
                     ("decomposeParDict", "coeffs/n",
                      "({} {} {})".format(*layout))]
     case = make_case(TEMPLATE, os.path.join(HERE, "runs", name), entries)
+    if developed:
+        set_linear_couette(case)
     if layout:
         run_parallel(case, int(np.prod(layout)))
     elif peak_memory:
@@ -200,7 +207,7 @@ def full_scaling(args):
             cloud, _, sub = run(
                 f"S{number}_{n}", args.cells, args.steps, n, "oneWay",
                 CONTACT, side, [(PROPERTIES, "magnetic", magnetic)],
-                peak_memory=True)
+                peak_memory=True, developed=True)
             memory.append(peak_memory(os.path.join(HERE, "runs",
                                                    f"S{number}_{n}")))
         cost = cloud / (args.steps - 1) / number
