@@ -13,9 +13,10 @@ Description
     in z through the walls' velocities and n layer values at the centres of
     n equal layers (the plane averages of a uniform grid's cells), constant
     beyond the walls. Its Lipschitz constant, the largest slope |du/dz| of
-    its pieces, bounds |u(z_a) - u(z_b)| <= slope |z_a - z_b| for any two
-    heights: two bodies with slips s = |v - u(z)| from it close on each
-    other no faster than s_a + s_b + slope r at centre distance r. In
+    its pieces, bounds the profile's |u(z_a) - u(z_b)| <= slope |z_a - z_b|
+    for any two heights (the profile's, not the flow's within a plane):
+    two bodies with slips s = |v - u(z)| from it close on each other no
+    faster than s_a + s_b + slope r at centre distance r. In
     Couette flow it is the walls' profile and its slope their shear rate;
     in a flow starting up from rest it follows the fluid where the walls'
     profile does not. slope(z0, z1) is the largest slope of the pieces

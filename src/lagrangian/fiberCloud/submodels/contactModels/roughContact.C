@@ -17,6 +17,7 @@ License
 #include "addToRunTimeSelectionTable.H"
 
 #include <algorithm>
+#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -210,7 +211,8 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     // (fibers that start at rest and settle), or at the shear across the
     // fiber turning it (fibers that start at rest in the shear): the
     // walls' shear rate, or near a wall that starts moving the steeper
-    // slope of the fluid's profile across the gap that the fiber overlaps
+    // slope of the fluid's profile across the gap over the heights the
+    // fiber spans
     const scalar engaged = 2*parameters_.roughness;
     const scalar dt = cloud_.mesh().time().deltaTValue();
     const fiberCore::vector3 along(0, 0, 1);
@@ -225,9 +227,12 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     {
         const scalar half = 0.5*(b.length + b.diameter);
         const scalar z = b.centre(2);
+        const scalar across =
+            0.5*(b.length*std::abs(b.axis(2)) + b.diameter);
         return half*max
         (
-            b.omega.norm(), max(shearRate, flow.slope(z - half, z + half))
+            b.omega.norm(),
+            max(shearRate, flow.slope(z - across, z + across))
         );
     };
     // How far a body may close on a wall within the step, and two bodies
