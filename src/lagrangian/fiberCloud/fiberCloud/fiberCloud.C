@@ -27,10 +27,6 @@ License
 #include <cmath>
 #include <stdexcept>
 
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
-
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::Enum<fiberCore::orientationScheme>
@@ -1009,15 +1005,6 @@ Foam::autoPtr<Foam::fiberCloud> Foam::fiberCloud::New
         return nullptr;
     }
     Info<< "Constructing the fiber cloud" << endl;
-#ifdef __GLIBC__
-    // Each sub-step builds and frees arrays over all fibers. glibc raises
-    // its mmap threshold to the largest block freed (up to 32 MB), so
-    // those then come from the heap, between small blocks that outlive
-    // them, and the heap grows without bound: at 10^6 fibers by 5 MB/s,
-    // 11 GB over three steps. A fixed threshold keeps them mapped and
-    // returned at each free (2.9 GB, steady)
-    mallopt(M_MMAP_THRESHOLD, 128*1024);
-#endif
     return autoPtr<fiberCloud>(new fiberCloud(cloudName, U));
 }
 
