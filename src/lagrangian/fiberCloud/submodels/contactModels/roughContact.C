@@ -235,21 +235,30 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             max(shearRate, flow.slope(z - across, z + across))
         );
     };
-    // How far a body may close on a wall within the step, and two bodies
+    // The bodies here and in the halo (states_, after the local ones),
+    // each with its half turn
+    states_.clear();
+    ids_.clear();
+    std::vector<scalar> turns;
+    auto addBody = [&](const fiberRecord& r)
+    {
+        states_.push_back(r.body());
+        ids_.push_back(r.id);
+        turns.push_back(halfTurn(states_.back()));
+    };
+    // How far body k may close on a wall within the step, and two bodies
     // on each other: by their relative velocity, which in a sheared pack
     // is far below the speeds themselves
-    auto closing = [&](const fiberCore::bodyState& b)
+    auto closing = [&](const label k)
     {
-        return dt*(max(b.v.norm(), settling) + halfTurn(b));
+        return dt*(max(states_[k].v.norm(), settling) + turns[k]);
     };
-    auto pairClosing = [&]
-    (
-        const fiberCore::bodyState& a, const fiberCore::bodyState& b
-    )
+    auto pairClosing = [&](const label k, const label m)
     {
         return dt*
         (
-            max((a.v - b.v).norm(), settling) + halfTurn(a) + halfTurn(b)
+            max((states_[k].v - states_[m].v).norm(), settling)
+          + turns[k] + turns[m]
         );
     };
     // Each fiber's reach e, so that a pair may come within range within
@@ -266,11 +275,12 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     const scalar range = max(parameters_.outerGap, parameters_.roughness);
     const scalar always = l + D + max(range, engaged);
     const scalar sheared = G*dt < 1 ? 1/(1 - G*dt) : 0;
-    auto slipReach = [&](const fiberCore::bodyState& b)
+    auto slipReach = [&](const label k)
     {
+        const fiberCore::bodyState& b = states_[k];
         return
             sheared*dt
-           *((b.v - flow(b.centre(2))).norm() + 0.5*settling + halfTurn(b));
+           *((b.v - flow(b.centre(2))).norm() + 0.5*settling + turns[k]);
     };
     const label nLocal = mine.size();
     const scalar n = max(returnReduce(nLocal, sumOp<label>()), 1);
@@ -279,9 +289,9 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     scalar sumClosing = 0, sumSlip = 0;
     forAll(mine, k)
     {
-        const fiberCore::bodyState b(mine[k].body());
-        reaches[k] = closing(b);
-        slipReaches[k] = slipReach(b);
+        addBody(mine[k]);
+        reaches[k] = closing(k);
+        slipReaches[k] = slipReach(k);
         sumClosing += reaches[k];
         sumSlip += slipReaches[k];
     }
@@ -301,19 +311,9 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     searchRadius_ =
         max(always, base + 2*returnReduce(farthestReach, maxOp<scalar>()));
 
-    states_.clear();
-    ids_.clear();
-    for
-    (
-        const List<fiberRecord>& records
-      : {mine, cloud_.halo().exchange(mine, searchRadius_)}
-    )
+    for (const fiberRecord& r : cloud_.halo().exchange(mine, searchRadius_))
     {
-        for (const fiberRecord& r : records)
-        {
-            states_.push_back(r.body());
-            ids_.push_back(r.id);
-        }
+        addBody(r);
     }
     // The halo's reaches after the local ones
     std::vector<Eigen::Vector3d> centres;
@@ -323,10 +323,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         centres.push_back(states_[k].centre);
         if (label(k) >= nLocal)
         {
-            reaches.push_back
-            (
-                bySlip ? slipReach(states_[k]) : closing(states_[k])
-            );
+            reaches.push_back(bySlip ? slipReach(k) : closing(k));
         }
         wantedPoints[k] = label(k) < nLocal && wanted[k];
     }
@@ -386,7 +383,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
                 farthest >= max(range, engaged)
              && (
                     mayForm
-                 || farthest >= range + pairClosing(i, j)
+                 || farthest >= range + pairClosing(k, m)
                 )
             )
             {
@@ -406,7 +403,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             }
             // Pairs that may come within lubrication's reach are near
             // contact too
-            mayForm = mayForm || gap < range + pairClosing(i, j);
+            mayForm = mayForm || gap < range + pairClosing(k, m);
             if (gap < engaged && closest.g.norm() > 0)
             {
                 contacts.push_back
@@ -422,7 +419,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
             const scalar gap = min(z - cloud_.box().zMin(),
                 cloud_.box().zMax() - z) - 0.5*i.diameter;
             smallestGap_ = min(smallestGap_, gap/i.diameter);
-            mayForm = mayForm || gap < parameters_.roughness + closing(i);
+            mayForm = mayForm || gap < parameters_.roughness + closing(k);
             if (gap < engaged)
             {
                 const scalar side =
