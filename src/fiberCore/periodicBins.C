@@ -25,24 +25,10 @@ fiberCore::periodicBins::periodicBins
 :
     origin_(origin),
     L_(L),
-    periodic_(periodic)
+    periodic_(periodic),
+    n_{{0, 0, 0}}
 {
-    // Bins no smaller than minBinSize, and no more of them than maxBins
-    double size = minBinSize;
-    while
-    (
-        std::floor(L(0)/size)*std::floor(L(1)/size)*std::floor(L(2)/size)
-      > maxBins
-    )
-    {
-        size *= 1.25;
-    }
-    for (int d = 0; d < 3; ++d)
-    {
-        n_[d] = std::max(1, int(std::floor(L(d)/size)));
-        binSize_(d) = L(d)/n_[d];
-    }
-    bins_.resize(std::size_t(n_[0])*n_[1]*n_[2]);
+    resize(minBinSize);
 }
 
 
@@ -58,6 +44,39 @@ int fiberCore::periodicBins::coordinate(const Eigen::Vector3d& p, int d) const
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void fiberCore::periodicBins::resize(const double minBinSize)
+{
+    // Bins no smaller than minBinSize, and no more of them than maxBins
+    double size = minBinSize;
+    while
+    (
+        std::floor(L_(0)/size)*std::floor(L_(1)/size)*std::floor(L_(2)/size)
+      > maxBins
+    )
+    {
+        size *= 1.25;
+    }
+    std::array<int, 3> n;
+    for (int d = 0; d < 3; ++d)
+    {
+        n[d] = std::max(1, int(std::floor(L_(d)/size)));
+        binSize_(d) = L_(d)/n[d];
+    }
+    if (n == n_)
+    {
+        for (std::vector<int>& bin : bins_)
+        {
+            bin.clear();
+        }
+    }
+    else
+    {
+        n_ = n;
+        bins_.assign(std::size_t(n_[0])*n_[1]*n_[2], std::vector<int>());
+    }
+}
+
 
 void fiberCore::periodicBins::insert(const int id, const Eigen::Vector3d& p)
 {
@@ -75,8 +94,21 @@ std::size_t fiberCore::periodicBins::binOf(const Eigen::Vector3d& p) const
 std::vector<int>
 fiberCore::periodicBins::neighbours(const Eigen::Vector3d& p) const
 {
+    std::vector<int> ids;
+    neighbours(p, ids);
+    return ids;
+}
+
+
+void fiberCore::periodicBins::neighbours
+(
+    const Eigen::Vector3d& p,
+    std::vector<int>& ids
+) const
+{
     // The distinct bin coordinates around p in each direction
-    std::array<std::vector<int>, 3> around;
+    std::array<std::array<int, 3>, 3> around;
+    std::array<int, 3> count{{0, 0, 0}};
     for (int d = 0; d < 3; ++d)
     {
         const int c = coordinate(p, d);
@@ -91,27 +123,29 @@ fiberCore::periodicBins::neighbours(const Eigen::Vector3d& p) const
             {
                 continue;
             }
-            if (std::find(around[d].begin(), around[d].end(), i)
-             == around[d].end())
+            const auto end = around[d].begin() + count[d];
+            if (std::find(around[d].begin(), end, i) == end)
             {
-                around[d].push_back(i);
+                around[d][count[d]++] = i;
             }
         }
     }
 
-    std::vector<int> ids;
-    for (const int k : around[2])
+    ids.clear();
+    for (int c = 0; c < count[2]; ++c)
     {
-        for (const int j : around[1])
+        const int k = around[2][c];
+        for (int b = 0; b < count[1]; ++b)
         {
-            for (const int i : around[0])
+            const int j = around[1][b];
+            for (int a = 0; a < count[0]; ++a)
             {
-                const std::vector<int>& bin = bins_[i + n_[0]*(j + n_[1]*k)];
+                const std::vector<int>& bin =
+                    bins_[around[0][a] + n_[0]*(j + n_[1]*k)];
                 ids.insert(ids.end(), bin.begin(), bin.end());
             }
         }
     }
-    return ids;
 }
 
 

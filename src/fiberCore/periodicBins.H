@@ -76,6 +76,10 @@ public:
 
     // Member functions
 
+        //- Empty the bins and make them at least minBinSize wide (the
+        //  bins' room kept where their number is unchanged)
+        void resize(double minBinSize);
+
         void insert(int id, const Eigen::Vector3d& p);
 
         //- The bin p falls in, as an index over all bins
@@ -83,6 +87,10 @@ public:
 
         //- Ids of the points in the bins around p
         std::vector<int> neighbours(const Eigen::Vector3d& p) const;
+
+        //- The same into ids (its room reused)
+        void neighbours(const Eigen::Vector3d& p, std::vector<int>& ids)
+        const;
 
         //- The number of bins
         std::size_t size() const { return bins_.size(); }

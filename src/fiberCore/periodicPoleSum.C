@@ -456,34 +456,28 @@ void fiberCore::periodicPoleSum::setFibers
                 new periodicBins(origin_, L_, binSize, {true, true, false})
             );
         }
-        std::vector<std::size_t> bin;
-        for (const magneticFiber& f : fibers_)
-        {
-            bin.push_back(bins_->binOf(f.centre));
-        }
-        std::vector<std::size_t> order(fibers_.size());
-        for (std::size_t j = 0; j < order.size(); ++j)
-        {
-            order[j] = j;
-        }
-        std::stable_sort
-        (
-            order.begin(), order.end(),
-            [&bin](std::size_t a, std::size_t b) { return bin[a] < bin[b]; }
-        );
+        // Counted into their bins in their order (a stable sort)
         binStart_.assign(bins_->size() + 1, 0);
-        for (std::size_t j = 0; j < order.size(); ++j)
+        binOfFiber_.resize(fibers.size());
+        for (std::size_t j = 0; j < fibers.size(); ++j)
         {
-            fibers_[j] = fibers[order[j]];
-            if (!processors.empty())
-            {
-                processor_[j] = processors[order[j]];
-            }
-            ++binStart_[bin[order[j]] + 1];
+            binOfFiber_[j] = bins_->binOf(fibers[j].centre);
+            ++binStart_[binOfFiber_[j] + 1];
         }
         for (std::size_t b = 0; b < bins_->size(); ++b)
         {
             binStart_[b + 1] += binStart_[b];
+        }
+        std::vector<std::size_t>& next = binFill_;
+        next.assign(binStart_.begin(), binStart_.end() - 1);
+        for (std::size_t j = 0; j < fibers.size(); ++j)
+        {
+            const std::size_t k = next[binOfFiber_[j]]++;
+            fibers_[k] = fibers[j];
+            if (!processors.empty())
+            {
+                processor_[k] = processors[j];
+            }
         }
     }
 
@@ -648,24 +642,44 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     // of the bins where both are; a pair across processors where its ids'
     // parity gives it to this one (the lower processor for an even sum)
     const std::size_t N = fibers_.size();
-    std::vector<char> wanted(N, 0);
+    std::vector<char>& wanted = wanted_;
+    std::vector<char>& reacted = reacted_;
+    std::vector<poleAction>& all = all_;
+    wanted.resize(N, 0);
+    reacted.resize(N, 0);
+    all.resize(N, poleAction::zero());
+    // The wanted fibers visited in the bins' order, whose neighbours lie
+    // together in memory
+    std::vector<std::size_t> places;
+    places.reserve(ids.size());
     for (const int id : ids)
     {
-        char& w = wanted[indexOf_.at(id)];
-        if (w)
+        const std::size_t i = indexOf_.at(id);
+        if (wanted[i])
         {
+            for (const std::size_t j : places)
+            {
+                wanted[j] = 0;
+            }
             throw std::invalid_argument
             (
                 "periodicPoleSum: fiber " + std::to_string(id)
               + " asked for twice"
             );
         }
-        w = 1;
+        wanted[i] = 1;
+        places.push_back(i);
     }
+    std::vector<std::size_t> visits(places);
+    std::sort(visits.begin(), visits.end());
     for (std::size_t j = 0; shared && j < N; ++j)
     {
         if (bool(wanted[j]) != (processor_[j] == me_))
         {
+            for (const std::size_t i : places)
+            {
+                wanted[i] = 0;
+            }
             throw std::invalid_argument
             (
                 "periodicPoleSum: the pairs across processors are shared"
@@ -687,11 +701,10 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         const bool even = (fibers_[i].id + fibers_[j].id) % 2 == 0;
         return even == (me_ < processor_[j]);
     };
-    std::vector<poleAction> all(N, poleAction::zero());
-    std::vector<char> reacted(N, 0);
-    for (const int id : ids)
+    // The partners reacted on that are not wanted, to reset after
+    std::vector<std::size_t> partners;
+    for (const std::size_t i : visits)
     {
-        const std::size_t i = indexOf_.at(id);
         const magneticFiber& f = fibers_[i];
         const auto poles = magneticCharges::poles
         (
@@ -716,18 +729,18 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
                             f, poles, j, fibers_[j].centre + offset, range,
                             all[i], react ? &all[j] : nullptr
                         );
-                        if (react)
+                        if (react && !wanted[j] && !reacted[j])
                         {
                             reacted[j] = 1;
+                            partners.push_back(j);
                         }
                     }
                 }
             }
         );
     }
-    for (const int id : ids)
+    for (const std::size_t i : places)
     {
-        const std::size_t i = indexOf_.at(id);
         const magneticFiber& f = fibers_[i];
         addOwnImages
         (
@@ -741,15 +754,17 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         );
         all[i].stress += coupleStress(all[i].torque);
         actions.push_back(all[i]);
+        all[i] = poleAction::zero();
+        wanted[i] = 0;
     }
-    for (std::size_t j = 0; shared && j < N; ++j)
+    std::sort(partners.begin(), partners.end());
+    for (const std::size_t j : partners)
     {
-        if (!wanted[j] && reacted[j])
-        {
-            // The couple stress is linear in the torque: each part its own
-            all[j].stress += coupleStress(all[j].torque);
-            reactions.push_back({fibers_[j].id, processor_[j], all[j]});
-        }
+        // The couple stress is linear in the torque: each part its own
+        all[j].stress += coupleStress(all[j].torque);
+        reactions.push_back({fibers_[j].id, processor_[j], all[j]});
+        all[j] = poleAction::zero();
+        reacted[j] = 0;
     }
     return actions;
 }

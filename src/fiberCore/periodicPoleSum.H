@@ -212,6 +212,11 @@ class periodicPoleSum
         std::unique_ptr<periodicBins> bins_;
         std::vector<std::size_t> binStart_;
 
+        //- Room for setFibers' count of the fibers into their bins: each
+        //  fiber's bin, and each bin's next place
+        std::vector<std::size_t> binOfFiber_;
+        std::vector<std::size_t> binFill_;
+
         //- The bins' smallest size asked for when they were made
         double binSize_;
 
@@ -222,6 +227,12 @@ class periodicPoleSum
 
         //- Room for a fiber's wall images, kept between fibers
         mutable std::vector<magneticPole> images_;
+
+        //- Room for pairsOnce's actions and flags over all fibers, kept
+        //  between calls (zero and unset outside a call)
+        mutable std::vector<poleAction> all_;
+        mutable std::vector<char> wanted_;
+        mutable std::vector<char> reacted_;
 
 
     // Private member functions

@@ -56,11 +56,8 @@ std::pair<double, double> fiberCore::reachSearch::typicalAndFarthest
 }
 
 
-fiberCore::periodicBins fiberCore::reachSearch::typicalBins
+double fiberCore::reachSearch::typicalBinSize
 (
-    const Eigen::Vector3d& origin,
-    const Eigen::Vector3d& L,
-    const std::array<bool, 3>& periodic,
     const double floor,
     const double base,
     const std::pair<double, double>& e
@@ -69,13 +66,12 @@ fiberCore::periodicBins fiberCore::reachSearch::typicalBins
     // Wide enough for two typical points, and for the farthest-reaching
     // point to search within periodicBins::maxReach bins (with a margin
     // for the rounding of the bins' width)
-    const double size = std::max
+    return std::max
     (
         std::max(floor, base + 2*e.first),
         std::max(floor, base + 2*e.second)/periodicBins::maxReach
        *(1 + 1e-9)
     );
-    return periodicBins(origin, L, size, periodic);
 }
 
 
@@ -93,11 +89,27 @@ fiberCore::reachSearch::reachSearch
     const std::vector<bool>& wanted
 )
 :
-    points_(points),
-    reach_(typicalAndFarthest(reaches, floor, base)),
-    far_(points.size(), false),
-    bins_(typicalBins(origin, L, periodic, floor, base, reach_)),
-    reachedBy_(points.size())
+    bins_
+    (
+        origin, L,
+        typicalBinSize(floor, base, typicalAndFarthest(reaches, floor, base)),
+        periodic
+    )
+{
+    search(floor, base, points, reaches, wanted);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void fiberCore::reachSearch::search
+(
+    const double floor,
+    const double base,
+    const std::vector<Eigen::Vector3d>& points,
+    const std::vector<double>& reaches,
+    const std::vector<bool>& wanted
+)
 {
     const int n = int(points.size());
     if (int(reaches.size()) != n || int(wanted.size()) != n)
@@ -107,10 +119,20 @@ fiberCore::reachSearch::reachSearch
             "reachSearch: points, reaches and wanted differ in size"
         );
     }
+    points_ = points;
+    reach_ = typicalAndFarthest(reaches, floor, base);
+    bins_.resize(typicalBinSize(floor, base, reach_));
+    far_.assign(n, false);
+    reachedBy_.resize(n);
+    for (std::vector<int>& reached : reachedBy_)
+    {
+        reached.clear();
+    }
     const double typical = reach_.first;
     // The bins that hold a wanted point: a far-reaching point that is not
     // wanted looks only in those
-    std::vector<bool> holdsWanted(bins_.size(), false);
+    std::vector<bool>& holdsWanted = holdsWanted_;
+    holdsWanted.assign(bins_.size(), false);
     for (int i = 0; i < n; ++i)
     {
         far_[i] = reaches[i] > typical;
@@ -125,7 +147,8 @@ fiberCore::reachSearch::reachSearch
     // typical one, and the far-reaching ones that reach less far (a pair of
     // two once, from the side of the longer reach)
     const double binSize = bins_.smallestBinSize();
-    std::vector<int> seen(n, -1);
+    std::vector<int>& seen = seen_;
+    seen.assign(n, -1);
     auto within = [&](const int i, const int j)
     {
         const double r = std::max(floor, base + reaches[i] + reaches[j]);
@@ -180,14 +203,24 @@ fiberCore::reachSearch::reachSearch
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
 std::vector<int> fiberCore::reachSearch::candidates(const int i) const
 {
     std::vector<int> ids;
+    candidates(i, ids);
+    return ids;
+}
+
+
+void fiberCore::reachSearch::candidates
+(
+    const int i,
+    std::vector<int>& ids
+) const
+{
+    ids.clear();
     if (!far_[i])
     {
-        ids = bins_.neighbours(points_[i]);
+        bins_.neighbours(points_[i], ids);
         ids.erase
         (
             std::remove_if
@@ -199,7 +232,6 @@ std::vector<int> fiberCore::reachSearch::candidates(const int i) const
         );
     }
     ids.insert(ids.end(), reachedBy_[i].begin(), reachedBy_[i].end());
-    return ids;
 }
 
 

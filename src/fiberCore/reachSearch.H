@@ -59,6 +59,11 @@ class reachSearch
         //  of; for a wanted far-reaching point, every point within reach
         std::vector<std::vector<int>> reachedBy_;
 
+        //- Room for a search's flags: the bins that hold a wanted point,
+        //  and the far-reaching point that last saw each point
+        std::vector<bool> holdsWanted_;
+        std::vector<int> seen_;
+
 
     // Private member functions
 
@@ -71,12 +76,10 @@ class reachSearch
             double base
         );
 
-        //- Bins for the points that reach no farther than the typical one
-        static periodicBins typicalBins
+        //- The bins' width for the points that reach no farther than the
+        //  typical one
+        static double typicalBinSize
         (
-            const Eigen::Vector3d& origin,
-            const Eigen::Vector3d& L,
-            const std::array<bool, 3>& periodic,
             double floor,
             double base,
             const std::pair<double, double>& reach
@@ -111,8 +114,22 @@ public:
 
     // Member functions
 
+        //- Search again, in the same box, with new points (the room of the
+        //  last search reused)
+        void search
+        (
+            double floor,
+            double base,
+            const std::vector<Eigen::Vector3d>& points,
+            const std::vector<double>& reaches,
+            const std::vector<bool>& wanted
+        );
+
         //- The points that may be within reach of wanted point i
         std::vector<int> candidates(int i) const;
+
+        //- The same into ids (its room reused)
+        void candidates(int i, std::vector<int>& ids) const;
 
         //- Separation d shifted by periods to the nearest image
         Eigen::Vector3d minimumImage(const Eigen::Vector3d& d) const

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <random>
+#include <tuple>
 
 using Eigen::Vector3d;
 using namespace fiberCore;
@@ -326,6 +327,57 @@ TEST(reachSearch, findsEveryPairWithinItsOwnReachOnce)
     // farthest reach
     EXPECT_LT(listed, listedTypical + 2*farPairs);
 }
+
+// A search run again with other points, more of them and reaching
+// farther (other bins), or fewer, lists what a new search lists
+TEST(reachSearch, aSearchAgainListsAsANewOne)
+{
+    const Vector3d L(1.0, 0.8, 0.5);
+    std::mt19937 gen(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    auto scene = [&](const int n, const double reach)
+    {
+        std::tuple<std::vector<Vector3d>, std::vector<double>,
+            std::vector<bool>> s;
+        for (int i = 0; i < n; ++i)
+        {
+            std::get<0>(s).emplace_back(u(gen)*L(0), u(gen)*L(1), u(gen)*L(2));
+            std::get<1>(s).push_back(reach*u(gen)*(i % 10 == 3 ? 4 : 1));
+            std::get<2>(s).push_back(i % 2 == 0);
+        }
+        return s;
+    };
+    const auto first = scene(1500, 0.01);
+    reachSearch again
+    (
+        Vector3d::Zero(), L, {true, true, false}, 0.06, 0.04,
+        std::get<0>(first), std::get<1>(first), std::get<2>(first)
+    );
+    for (const auto& next : {scene(3000, 0.03), scene(700, 0.005)})
+    {
+        const auto& points = std::get<0>(next);
+        again.search
+        (
+            0.06, 0.04, points, std::get<1>(next), std::get<2>(next)
+        );
+        const reachSearch fresh
+        (
+            Vector3d::Zero(), L, {true, true, false}, 0.06, 0.04, points,
+            std::get<1>(next), std::get<2>(next)
+        );
+        std::vector<int> listed;
+        for (int i = 0; i < int(points.size()); i += 2)
+        {
+            again.candidates(i, listed);
+            std::vector<int> expected(fresh.candidates(i));
+            std::sort(listed.begin(), listed.end());
+            std::sort(expected.begin(), expected.end());
+            EXPECT_EQ(listed, expected) << "point " << i;
+            EXPECT_EQ(again.far(i), fresh.far(i));
+        }
+    }
+}
+
 
 // A box whose wall gap holds a single bin, narrower than the bins asked
 // for, and one point reaching far: its search covers the others without

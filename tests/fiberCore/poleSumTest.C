@@ -415,6 +415,13 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
     (
         sum.actionsOn({3, 3, 5}, pairRange{0, 3e-4}), std::invalid_argument
     );
+    // and leaves the sum as it was for the next call
+    const std::vector<poleAction> after
+    (
+        sum.actionsOn({5, 3}, pairRange{0, 3e-4})
+    );
+    expectSameAction(sum.actionOn(fibers[5], pairRange{0, 3e-4}), after[0]);
+    expectSameAction(sum.actionOn(fibers[3], pairRange{0, 3e-4}), after[1]);
 }
 
 TEST(periodicPoleSum, pairsAcrossProcessorsAreEvaluatedOnce)

@@ -190,16 +190,24 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     setForceScale();
 
-    List<fiberRecord> mine(cloud_.size());
-    boolList wanted(cloud_.size());
+    // (The update's arrays over the fibers keep their room between
+    // updates)
+    List<fiberRecord>& mine = local_;
+    boolList& wanted = wanted_;
+    mine.setSize(cloud_.size());
+    wanted.setSize(cloud_.size());
     label i = 0;
     for (const fiberParticle& p : cloud_)
     {
         wanted[i] = !subSteppingOnly || p.subStepping();
         mine[i++] = fiberRecord(p);
     }
-    // The fibers within contact range of each local one, and the gaps
-    near_.clear();
+    // The fibers within contact range of each local one (the lists of
+    // those not wanted kept, unread, till the fluid step), and the gaps
+    if (!subSteppingOnly)
+    {
+        near_.clear();
+    }
     touching_ = 0;
     smallestGap_ = GREAT;
     label mostContacts = 0;
@@ -239,7 +247,8 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     // each with its half turn
     states_.clear();
     ids_.clear();
-    std::vector<scalar> turns;
+    std::vector<scalar>& turns = turns_;
+    turns.clear();
     auto addBody = [&](const fiberRecord& r)
     {
         states_.push_back(r.body());
@@ -285,7 +294,10 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     const label nLocal = mine.size();
     const scalar n = max(returnReduce(nLocal, sumOp<label>()), 1);
     // The local fibers' reaches by both bounds, then by the one taken
-    std::vector<double> reaches(nLocal), slipReaches(nLocal);
+    std::vector<double>& reaches = reaches_;
+    std::vector<double>& slipReaches = slipReaches_;
+    reaches.resize(nLocal);
+    slipReaches.resize(nLocal);
     scalar sumClosing = 0, sumSlip = 0;
     forAll(mine, k)
     {
@@ -316,8 +328,10 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         addBody(r);
     }
     // The halo's reaches after the local ones
-    std::vector<Eigen::Vector3d> centres;
-    std::vector<bool> wantedPoints(states_.size(), false);
+    std::vector<Eigen::Vector3d>& centres = centres_;
+    std::vector<bool>& wantedPoints = wantedPoints_;
+    centres.clear();
+    wantedPoints.assign(states_.size(), false);
     for (std::size_t k = 0; k < states_.size(); ++k)
     {
         centres.push_back(states_[k].centre);
@@ -327,14 +341,22 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         }
         wantedPoints[k] = label(k) < nLocal && wanted[k];
     }
-    search_.reset
-    (
-        new fiberCore::reachSearch
+    if (search_.valid())
+    {
+        search_->search(always, base, centres, reaches, wantedPoints);
+    }
+    else
+    {
+        search_.reset
         (
-            toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()),
-            {true, true, false}, always, base, centres, reaches, wantedPoints
-        )
-    );
+            new fiberCore::reachSearch
+            (
+                toEigen(cloud_.box().origin()), toEigen(cloud_.box().L()),
+                {true, true, false}, always, base, centres, reaches,
+                wantedPoints
+            )
+        );
+    }
     nFarReaching_ = 0;
     for (label k = 0; k < nLocal; ++k)
     {
@@ -359,8 +381,10 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         const fiberCore::bodyState& i = states_[k];
         bool mayForm = false;
         std::vector<label>& list = near_(ids_[k]);
+        list.clear();
         std::vector<fiberCore::contactPoint> contacts;
-        for (const int m : search_->candidates(k))
+        search_->candidates(k, candidates_);
+        for (const int m : candidates_)
         {
             if (ids_[m] == ids_[k])
             {
@@ -440,7 +464,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         );
         stepLimit_ = min(stepLimit_, own);
         contactsNear_ = contactsNear_ || mayForm;
-        fiberLimits_.set(ids_[k], mayForm ? min(own, lone) : own);
+        fiberLimits_(ids_[k]) = mayForm ? min(own, lone) : own;
     }
     mostContacts_ = returnReduce(mostContacts, maxOp<label>());
     reduce(stepLimit_, minOp<scalar>());

@@ -61,6 +61,7 @@ SourceFiles
 #define roughContact_H
 
 #include "contactModel.H"
+#include "fiberRecord.H"
 #include "fiberContact.H"
 #include "reachSearch.H"
 #include "boundBox.H"
@@ -101,6 +102,19 @@ class roughContact
         //- Old states of the local and halo fibers, and their ids
         std::vector<fiberCore::bodyState> states_;
         std::vector<label> ids_;
+
+        //- Room for an update's arrays, kept between updates: the local
+        //  fibers and whether each is wanted; each body's half turn, the
+        //  reaches by the speeds and by the slips, the centres, whether
+        //  each is wanted; a fiber's candidates
+        List<fiberRecord> local_;
+        boolList wanted_;
+        std::vector<scalar> turns_;
+        std::vector<double> reaches_;
+        std::vector<double> slipReaches_;
+        std::vector<Eigen::Vector3d> centres_;
+        std::vector<bool> wantedPoints_;
+        std::vector<int> candidates_;
 
         //- The pairs of states that may come within range in the step,
         //  and their periodic separations

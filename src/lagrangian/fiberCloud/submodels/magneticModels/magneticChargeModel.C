@@ -320,22 +320,35 @@ void Foam::magneticModels::magneticChargeModel::handOverHeld
     const List<fiberCore::magneticFiber>& mine
 )
 {
-    labelHashSet ids(2*here.size());
+    // Where the local fibers are those held, none departed or arrived
+    // (the usual sub-step, which builds no set of their ids)
+    label heldHere = 0;
     for (const fiberRecord& r : here)
     {
-        ids.insert(r.id);
+        heldHere += held_.found(r.id);
     }
+    const bool unchanged =
+        heldHere == here.size() && held_.size() == here.size();
+    labelHashSet ids;
     DynamicList<heldRecord> departed;
-    forAllConstIters(held_, iter)
+    if (!unchanged)
     {
-        if (!ids.found(iter.key()))
+        ids.resize(2*here.size());
+        for (const fiberRecord& r : here)
         {
-            departed.append(heldRecord(iter.key(), iter.val()));
+            ids.insert(r.id);
         }
-    }
-    for (const heldRecord& r : departed)
-    {
-        held_.erase(r.id);
+        forAllConstIters(held_, iter)
+        {
+            if (!ids.found(iter.key()))
+            {
+                departed.append(heldRecord(iter.key(), iter.val()));
+            }
+        }
+        for (const heldRecord& r : departed)
+        {
+            held_.erase(r.id);
+        }
     }
     for (const heldRecord& r : cloud_.halo().handOver(departed))
     {
@@ -393,7 +406,10 @@ void Foam::magneticModels::magneticChargeModel::update
     const bool subSteppingOnly
 )
 {
-    List<fiberRecord> records(cloud_.size());
+    // (The update's arrays over the fibers keep their room between
+    // updates)
+    List<fiberRecord>& records = local_;
+    records.setSize(cloud_.size());
     // The local fibers whose actions are needed
     DynamicList<fiberCore::magneticFiber> mine(records.size());
     label i = 0;
@@ -416,8 +432,8 @@ void Foam::magneticModels::magneticChargeModel::update
     (
         partnersOf(records, wholeSum ? settings_.cutoff : reach, processors)
     );
-    std::vector<fiberCore::magneticFiber> fibers;
-    fibers.reserve(partners.size());
+    std::vector<fiberCore::magneticFiber>& fibers = partnerFibers_;
+    fibers.clear();
     for (const fiberRecord& r : partners)
     {
         fibers.push_back(r.magnetic());
@@ -478,7 +494,7 @@ void Foam::magneticModels::magneticChargeModel::update
                 heldScale_ = max(heldScale_, exact.norm());
             }
         }
-        forces_.set(f.id, action);
+        forces_(f.id) = action;
         if (check)
         {
             const fiberCore::vector3 direct(sum.actionOn(f, {0, 0}).force);

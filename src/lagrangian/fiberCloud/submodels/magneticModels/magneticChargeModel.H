@@ -128,6 +128,11 @@ class magneticChargeModel
         //- The held pairs' share of it, summed at the fluid step's start
         HashTable<fiberCore::poleAction, label, Hash<label>> held_;
 
+        //- Room for an update's local fibers and its partners' magnetic
+        //  states, kept between updates
+        List<fiberRecord> local_;
+        std::vector<fiberCore::magneticFiber> partnerFibers_;
+
         //- Whether this update's partners are spread over processors (a
         //  halo, not every fiber gathered)
         mutable bool spread_;
