@@ -370,33 +370,44 @@ void Foam::magneticModels::magneticChargeModel::handOverHeld
 }
 
 
-Foam::List<Foam::fiberRecord>
-Foam::magneticModels::magneticChargeModel::partnersOf
+void Foam::magneticModels::magneticChargeModel::partnersOf
 (
     const List<fiberRecord>& here,
     const scalar reach,
-    std::vector<int>& processors
+    std::vector<int>& processors,
+    std::vector<fiberCore::magneticFiber>& fibers
 ) const
 {
     processors.clear();
+    fibers.clear();
     spread_ = false;
     if (reach <= 0 || checkCutoff_)
     {
-        return allProcessors(here);
+        for (const fiberRecord& r : allProcessors(here))
+        {
+            fibers.push_back(r.magnetic());
+        }
+        return;
     }
     spread_ = Pstream::parRun();
     labelList sources;
-    List<fiberRecord> partners(here);
-    partners.append
+    for (const fiberRecord& r : here)
+    {
+        fibers.push_back(r.magnetic());
+    }
+    for
     (
-        cloud_.halo().exchange(here, reach + cloud_.fiberDiameter(), &sources)
-    );
+        const fiberRecord& r
+      : cloud_.halo().exchange(here, reach + cloud_.fiberDiameter(), &sources)
+    )
+    {
+        fibers.push_back(r.magnetic());
+    }
     if (Pstream::parRun())
     {
         processors.assign(here.size(), Pstream::myProcNo());
         processors.insert(processors.end(), sources.begin(), sources.end());
     }
-    return partners;
 }
 
 
@@ -428,16 +439,11 @@ void Foam::magneticModels::magneticChargeModel::update
     const bool wholeSum = holding && (fluidStep || checkHeldPairs_);
     const scalar reach = holding ? nearRadius_ : settings_.cutoff;
     std::vector<int> processors;
-    const List<fiberRecord> partners
-    (
-        partnersOf(records, wholeSum ? settings_.cutoff : reach, processors)
-    );
     std::vector<fiberCore::magneticFiber>& fibers = partnerFibers_;
-    fibers.clear();
-    for (const fiberRecord& r : partners)
-    {
-        fibers.push_back(r.magnetic());
-    }
+    partnersOf
+    (
+        records, wholeSum ? settings_.cutoff : reach, processors, fibers
+    );
 
     if (fluidStep)
     {

@@ -129,7 +129,7 @@ class magneticChargeModel
         HashTable<fiberCore::poleAction, label, Hash<label>> held_;
 
         //- Room for an update's local fibers and its partners' magnetic
-        //  states, kept between updates
+        //  states (partnersOf), kept between updates
         List<fiberRecord> local_;
         std::vector<fiberCore::magneticFiber> partnerFibers_;
 
@@ -204,13 +204,15 @@ class magneticChargeModel
         //- The fibers whose pairs with this processor's are summed: its
         //  own, then the halo within reach (the cut-off, or nearRadius at
         //  the sub-steps that hold the rest; all for reach 0 or with
-        //  checkCutoff's direct sum), with each one's processor in
-        //  parallel runs with a halo (else processors is empty)
-        List<fiberRecord> partnersOf
+        //  checkCutoff's direct sum), into fibers, with each one's
+        //  processor in parallel runs with a halo (else processors is
+        //  empty)
+        void partnersOf
         (
             const List<fiberRecord>& here,
             const scalar reach,
-            std::vector<int>& processors
+            std::vector<int>& processors,
+            std::vector<fiberCore::magneticFiber>& fibers
         ) const;
 
         //- Sum the held pairs of the local fibers into held_; stop if
