@@ -89,8 +89,11 @@ public:
         std::vector<int> neighbours(const Eigen::Vector3d& p) const;
 
         //- The same into ids (its room reused)
-        void neighbours(const Eigen::Vector3d& p, std::vector<int>& ids)
-        const;
+        void neighbours
+        (
+            const Eigen::Vector3d& p,
+            std::vector<int>& ids
+        ) const;
 
         //- The number of bins
         std::size_t size() const { return bins_.size(); }

@@ -649,23 +649,28 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     reacted.resize(N, 0);
     all.resize(N, poleAction::zero());
     // The wanted fibers visited in the bins' order, whose neighbours lie
-    // together in memory
+    // together in memory; a refused call leaves no fiber marked
     std::vector<std::size_t> places;
     places.reserve(ids.size());
+    const auto refuse = [&](const std::string& why)
+    {
+        for (const std::size_t i : places)
+        {
+            wanted[i] = 0;
+        }
+        throw std::invalid_argument("periodicPoleSum: " + why);
+    };
     for (const int id : ids)
     {
-        const std::size_t i = indexOf_.at(id);
+        const auto place = indexOf_.find(id);
+        if (place == indexOf_.end())
+        {
+            refuse("fiber " + std::to_string(id) + " is not among its fibers");
+        }
+        const std::size_t i = place->second;
         if (wanted[i])
         {
-            for (const std::size_t j : places)
-            {
-                wanted[j] = 0;
-            }
-            throw std::invalid_argument
-            (
-                "periodicPoleSum: fiber " + std::to_string(id)
-              + " asked for twice"
-            );
+            refuse("fiber " + std::to_string(id) + " asked for twice");
         }
         wanted[i] = 1;
         places.push_back(i);
@@ -676,14 +681,10 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     {
         if (bool(wanted[j]) != (processor_[j] == me_))
         {
-            for (const std::size_t i : places)
-            {
-                wanted[i] = 0;
-            }
-            throw std::invalid_argument
+            refuse
             (
-                "periodicPoleSum: the pairs across processors are shared"
-                " only for the actions on all of this processor's fibers"
+                "the pairs across processors are shared only for the"
+                " actions on all of this processor's fibers"
             );
         }
     }

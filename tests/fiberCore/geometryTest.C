@@ -328,8 +328,9 @@ TEST(reachSearch, findsEveryPairWithinItsOwnReachOnce)
     EXPECT_LT(listed, listedTypical + 2*farPairs);
 }
 
-// A search run again with other points, more of them and reaching
-// farther (other bins), or fewer, lists what a new search lists
+// A search run again with other points, as many reaching as far (the
+// same bins), more of them reaching farther (other bins), or fewer, lists
+// what a new search lists
 TEST(reachSearch, aSearchAgainListsAsANewOne)
 {
     const Vector3d L(1.0, 0.8, 0.5);
@@ -353,7 +354,12 @@ TEST(reachSearch, aSearchAgainListsAsANewOne)
         Vector3d::Zero(), L, {true, true, false}, 0.06, 0.04,
         std::get<0>(first), std::get<1>(first), std::get<2>(first)
     );
-    for (const auto& next : {scene(3000, 0.03), scene(700, 0.005)})
+    // The same bins emptied and filled again, other bins, the first again
+    for
+    (
+        const auto& next
+      : {scene(1200, 0.008), scene(3000, 0.03), scene(700, 0.005)}
+    )
     {
         const auto& points = std::get<0>(next);
         again.search
@@ -377,7 +383,6 @@ TEST(reachSearch, aSearchAgainListsAsANewOne)
         }
     }
 }
-
 
 // A box whose wall gap holds a single bin, narrower than the bins asked
 // for, and one point reaching far: its search covers the others without

@@ -415,7 +415,11 @@ TEST(periodicPoleSum, eachPairOnceGivesEveryFibersAction)
     (
         sum.actionsOn({3, 3, 5}, pairRange{0, 3e-4}), std::invalid_argument
     );
-    // and leaves the sum as it was for the next call
+    // as is a fiber it does not hold; either leaves the sum as it was
+    EXPECT_THROW
+    (
+        sum.actionsOn({3, 5, 9999}, pairRange{0, 3e-4}), std::invalid_argument
+    );
     const std::vector<poleAction> after
     (
         sum.actionsOn({5, 3}, pairRange{0, 3e-4})

@@ -192,8 +192,8 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
 
     // (The update's arrays over the fibers keep their room between
     // updates)
-    List<fiberRecord>& mine = local_;
-    boolList& wanted = wanted_;
+    DynamicList<fiberRecord>& mine = local_;
+    DynamicList<bool>& wanted = wanted_;
     mine.setSize(cloud_.size());
     wanted.setSize(cloud_.size());
     label i = 0;

@@ -67,6 +67,7 @@ SourceFiles
 #include "boundBox.H"
 #include "Enum.H"
 #include "HashTable.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -107,8 +108,8 @@ class roughContact
         //  fibers and whether each is wanted; each body's half turn, the
         //  reaches by the speeds and by the slips, the centres, whether
         //  each is wanted; a fiber's candidates
-        List<fiberRecord> local_;
-        boolList wanted_;
+        DynamicList<fiberRecord> local_;
+        DynamicList<bool> wanted_;
         std::vector<scalar> turns_;
         std::vector<double> reaches_;
         std::vector<double> slipReaches_;
@@ -125,7 +126,9 @@ class roughContact
         scalar searchRadius_;
         label nFarReaching_;
 
-        //- Per local fiber (by id): the states within contact range
+        //- Per local fiber (by id): the states within contact range, as
+        //  the last update that wanted it found them (addTo reads those of
+        //  the fibers solving, which are the wanted ones)
         HashTable<std::vector<label>, label, Hash<label>> near_;
 
         //- The contacts of the last addTo

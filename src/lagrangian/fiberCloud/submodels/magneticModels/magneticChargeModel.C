@@ -419,7 +419,7 @@ void Foam::magneticModels::magneticChargeModel::update
 {
     // (The update's arrays over the fibers keep their room between
     // updates)
-    List<fiberRecord>& records = local_;
+    DynamicList<fiberRecord>& records = local_;
     records.setSize(cloud_.size());
     // The local fibers whose actions are needed
     DynamicList<fiberCore::magneticFiber> mine(records.size());

@@ -76,6 +76,7 @@ SourceFiles
 #include "periodicPoleSum.H"
 #include "vector.H"
 #include "HashTable.H"
+#include "DynamicList.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -130,7 +131,7 @@ class magneticChargeModel
 
         //- Room for an update's local fibers and its partners' magnetic
         //  states (partnersOf), kept between updates
-        List<fiberRecord> local_;
+        DynamicList<fiberRecord> local_;
         std::vector<fiberCore::magneticFiber> partnerFibers_;
 
         //- Whether this update's partners are spread over processors (a
