@@ -652,6 +652,16 @@ void Foam::fiberCloud::sampleFlowProfile()
 }
 
 
+void Foam::fiberCloud::recordFibers()
+{
+    records_.clear();
+    for (const fiberParticle& p : *this)
+    {
+        records_.append(fiberRecord(p));
+    }
+}
+
+
 void Foam::fiberCloud::orderByPosition()
 {
     const fiberCore::vector3 origin(toEigen(box_.origin()));
@@ -1057,6 +1067,7 @@ void Foam::fiberCloud::evolve()
                 p.subStepping() = p.nextSolve() < done + 0.5*dtSub;
             }
         }
+        recordFibers();
         times_.time
         (
             cloudTimes::magnetic,

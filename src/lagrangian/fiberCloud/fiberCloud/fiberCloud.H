@@ -68,6 +68,8 @@ SourceFiles
 #include "cloudTimes.H"
 #include "fiberStep.H"
 #include "gapProfile.H"
+#include "fiberRecord.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -150,6 +152,10 @@ private:
 
         //- The fluid's velocity profile across the gap, this step
         autoPtr<fiberCore::gapProfile> flowProfile_;
+
+        //- The local fibers' states at this sub-step, in the cloud's order
+        //  (the submodels' updates read them; the room kept)
+        DynamicList<fiberRecord> records_;
 
         //- The cloud's state beyond the fiber fields, written with every
         //  write time (<time>/uniform/<name>State) for exact restarts: the
@@ -246,6 +252,9 @@ private:
         //  the walls' velocities
         void sampleFlowProfile();
 
+        //- Take the local fibers' states into records_
+        void recordFibers();
+
         //- A fiber's own step limit, at the sub-step fraction
         scalar fiberStepLimit(const fiberParticle& p) const;
 
@@ -321,6 +330,13 @@ public:
             }
 
             //- The fluid's velocity profile across the gap, this step
+            //- The local fibers' states at this sub-step, in the cloud's
+            //  order
+            const List<fiberRecord>& fiberRecords() const
+            {
+                return records_;
+            }
+
             const fiberCore::gapProfile& flowProfile() const
             {
                 return flowProfile_();

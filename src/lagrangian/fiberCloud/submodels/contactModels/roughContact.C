@@ -192,15 +192,13 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
 
     // (The update's arrays over the fibers keep their room between
     // updates)
-    DynamicList<fiberRecord>& mine = local_;
+    const List<fiberRecord>& mine = cloud_.fiberRecords();
     DynamicList<bool>& wanted = wanted_;
-    mine.setSize(cloud_.size());
     wanted.setSize(cloud_.size());
     label i = 0;
     for (const fiberParticle& p : cloud_)
     {
-        wanted[i] = !subSteppingOnly || p.subStepping();
-        mine[i++] = fiberRecord(p);
+        wanted[i++] = !subSteppingOnly || p.subStepping();
     }
     // The fibers within contact range of each local one (the lists of
     // those not wanted kept, unread, till the fluid step), and the gaps

@@ -104,11 +104,10 @@ class roughContact
         std::vector<fiberCore::bodyState> states_;
         std::vector<label> ids_;
 
-        //- Room for an update's arrays, kept between updates: the local
-        //  fibers and whether each is wanted; each body's half turn, the
-        //  reaches by the speeds and by the slips, the centres, whether
-        //  each is wanted; a fiber's candidates
-        DynamicList<fiberRecord> local_;
+        //- Room for an update's arrays, kept between updates: whether
+        //  each local fiber is wanted; each body's half turn, the reaches
+        //  by the speeds and by the slips, the centres, whether each is
+        //  wanted; a fiber's candidates
         DynamicList<bool> wanted_;
         std::vector<scalar> turns_;
         std::vector<double> reaches_;

@@ -417,16 +417,12 @@ void Foam::magneticModels::magneticChargeModel::update
     const bool subSteppingOnly
 )
 {
-    // (The update's arrays over the fibers keep their room between
-    // updates)
-    DynamicList<fiberRecord>& records = local_;
-    records.setSize(cloud_.size());
+    const List<fiberRecord>& records = cloud_.fiberRecords();
     // The local fibers whose actions are needed
     DynamicList<fiberCore::magneticFiber> mine(records.size());
     label i = 0;
     for (const fiberParticle& p : cloud_)
     {
-        records[i] = fiberRecord(p);
         if (!subSteppingOnly || p.subStepping())
         {
             mine.append(records[i].magnetic());

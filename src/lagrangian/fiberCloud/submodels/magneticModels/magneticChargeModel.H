@@ -129,9 +129,8 @@ class magneticChargeModel
         //- The held pairs' share of it, summed at the fluid step's start
         HashTable<fiberCore::poleAction, label, Hash<label>> held_;
 
-        //- Room for an update's local fibers and its partners' magnetic
-        //  states (partnersOf), kept between updates
-        DynamicList<fiberRecord> local_;
+        //- Room for an update's partners' magnetic states (partnersOf),
+        //  kept between updates
         std::vector<fiberCore::magneticFiber> partnerFibers_;
 
         //- Whether this update's partners are spread over processors (a
