@@ -64,6 +64,7 @@ Foam::contactModels::roughContact::roughContact
     forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
     searchRadius_(0),
     nFarReaching_(0),
+    updates_(0),
     touching_(0),
     smallestGap_(GREAT),
     mostContacts_(0),
@@ -202,6 +203,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     }
     // The fibers within contact range of each local one (the lists of
     // those not wanted kept, unread, till the fluid step), and the gaps
+    ++updates_;
     if (!subSteppingOnly)
     {
         near_.clear();
@@ -378,7 +380,9 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         }
         const fiberCore::bodyState& i = states_[k];
         bool mayForm = false;
-        std::vector<label>& list = near_(ids_[k]);
+        nearStates& near = near_(ids_[k]);
+        near.update = updates_;
+        std::vector<label>& list = near.states;
         list.clear();
         std::vector<fiberCore::contactPoint> contacts;
         search_->candidates(k, candidates_);
@@ -482,7 +486,14 @@ void Foam::contactModels::roughContact::addTo
     records_.clear();
 
     const fiberCore::bodyState i(fiberRecord(p).body());
-    for (const label m : near_[p.id()])
+    const nearStates& near = near_[p.id()];
+    if (near.update != updates_)
+    {
+        FatalErrorInFunction
+            << "fiber " << p.id() << " solves at a sub-step whose contact"
+            << " update did not search for its partners" << exit(FatalError);
+    }
+    for (const label m : near.states)
     {
         fiberCore::bodyState j = states_[m];
         j.centre = i.centre + search_->minimumImage(j.centre - i.centre);

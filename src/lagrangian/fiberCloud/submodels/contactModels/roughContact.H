@@ -125,10 +125,19 @@ class roughContact
         scalar searchRadius_;
         label nFarReaching_;
 
-        //- Per local fiber (by id): the states within contact range, as
-        //  the last update that wanted it found them (addTo reads those of
-        //  the fibers solving, which are the wanted ones)
-        HashTable<std::vector<label>, label, Hash<label>> near_;
+        //- The states within contact range of a local fiber, and the
+        //  update that found them
+        struct nearStates
+        {
+            label update;
+            std::vector<label> states;
+        };
+
+        //- The updates this run, and per local fiber (by id) its near
+        //  states, kept from update to update for their room (addTo reads
+        //  those of the last update, which wanted every fiber solving)
+        label updates_;
+        HashTable<nearStates, label, Hash<label>> near_;
 
         //- The contacts of the last addTo
         mutable std::vector<fiberCore::contactRecord> records_;
