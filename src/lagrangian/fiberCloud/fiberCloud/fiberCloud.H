@@ -329,7 +329,6 @@ public:
                 return wallVelocities_;
             }
 
-            //- The fluid's velocity profile across the gap, this step
             //- The local fibers' states at this sub-step, in the cloud's
             //  order
             const List<fiberRecord>& fiberRecords() const
@@ -337,6 +336,7 @@ public:
                 return records_;
             }
 
+            //- The fluid's velocity profile across the gap, this step
             const fiberCore::gapProfile& flowProfile() const
             {
                 return flowProfile_();

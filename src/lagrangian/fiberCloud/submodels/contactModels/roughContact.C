@@ -191,8 +191,6 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     const scalar l = cloud_.fiberLength(), D = cloud_.fiberDiameter();
     setForceScale();
 
-    // (The update's arrays over the fibers keep their room between
-    // updates)
     const List<fiberRecord>& mine = cloud_.fiberRecords();
     DynamicList<bool>& wanted = wanted_;
     wanted.setSize(cloud_.size());

@@ -61,7 +61,6 @@ SourceFiles
 #define roughContact_H
 
 #include "contactModel.H"
-#include "fiberRecord.H"
 #include "fiberContact.H"
 #include "reachSearch.H"
 #include "boundBox.H"
