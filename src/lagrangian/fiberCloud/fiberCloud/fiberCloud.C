@@ -655,8 +655,9 @@ void Foam::fiberCloud::sampleFlowProfile()
 void Foam::fiberCloud::recordFibers()
 {
     records_.clear();
-    for (const fiberParticle& p : *this)
+    for (fiberParticle& p : *this)
     {
+        p.place() = records_.size();
         records_.append(fiberRecord(p));
     }
 }
@@ -688,9 +689,16 @@ void Foam::fiberCloud::orderByPosition()
             return a.first < b.first;
         }
     );
+    // Each fiber copied afresh in that order, all before the old are freed,
+    // so that the allocator lays the copies out one after another: a list
+    // in order whose particles lie scattered still misses the cache at each
     for (const auto& f : fibers)
     {
-        addParticle(f.second);
+        addParticle(new fiberParticle(*f.second));
+    }
+    for (const auto& f : fibers)
+    {
+        delete f.second;
     }
 }
 

@@ -245,14 +245,16 @@ private:
 
         //- Order the fibers along the Morton curve through the box, so
         //  that neighbours lie together in memory for the sampling and
-        //  the pair updates, in blocks rather than rows
+        //  the pair updates, in blocks rather than rows; the particles
+        //  themselves are copied into memory in that order
         void orderByPosition();
 
         //- The fluid's plane averages over the layers of cells, between
         //  the walls' velocities
         void sampleFlowProfile();
 
-        //- Take the local fibers' states into records_
+        //- Take the local fibers' states into records_, each fiber's
+        //  place among them into the fiber
         void recordFibers();
 
         //- A fiber's own step limit, at the sub-step fraction

@@ -78,6 +78,10 @@ class fiberParticle
         //  sub-step; not written, carried through transfers)
         scalar nextSolve_;
 
+        //- Its place among the cloud's records of this sub-step
+        //  (fiberCloud::recordFibers; not written, set at each sub-step)
+        label place_;
+
 
 public:
 
@@ -158,6 +162,8 @@ public:
             inline bool& subStepping();
             inline scalar nextSolve() const;
             inline scalar& nextSolve();
+            inline label place() const;
+            inline label& place();
 
 
         // Tracking

@@ -28,7 +28,8 @@ inline Foam::fiberParticle::fiberParticle
     diameter_(diameter),
     id_(id),
     subStepping_(false),
-    nextSolve_(0)
+    nextSolve_(0),
+    place_(-1)
 {}
 
 
@@ -109,6 +110,18 @@ inline Foam::scalar Foam::fiberParticle::nextSolve() const
 inline Foam::scalar& Foam::fiberParticle::nextSolve()
 {
     return nextSolve_;
+}
+
+
+inline Foam::label Foam::fiberParticle::place() const
+{
+    return place_;
+}
+
+
+inline Foam::label& Foam::fiberParticle::place()
+{
+    return place_;
 }
 
 

@@ -30,7 +30,8 @@ Foam::fiberParticle::fiberParticle
 :
     particle(mesh, is, readFields, newFormat),
     subStepping_(false),
-    nextSolve_(0)
+    nextSolve_(0),
+    place_(-1)
 {
     if (readFields)
     {

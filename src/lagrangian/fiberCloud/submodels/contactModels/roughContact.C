@@ -64,13 +64,14 @@ Foam::contactModels::roughContact::roughContact
     forceScaleFactor_(dict.getOrDefault<scalar>("forceScaleFactor", 1)),
     searchRadius_(0),
     nFarReaching_(0),
-    updates_(0),
+    near_("near contacts"),
     touching_(0),
     smallestGap_(GREAT),
     mostContacts_(0),
     warnedOverlap_(0),
     stepLimit_(GREAT),
-    contactsNear_(true)
+    contactsNear_(true),
+    fiberLimits_("contacts' step limit")
 {
     warnUnknownKeys
     (
@@ -139,7 +140,7 @@ Foam::scalar Foam::contactModels::roughContact::stepLimit
     const fiberParticle& p
 ) const
 {
-    return fiberLimits_[p.id()];
+    return fiberLimits_[p];
 }
 
 
@@ -201,11 +202,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     }
     // The fibers within contact range of each local one (the lists of
     // those not wanted kept, unread, till the fluid step), and the gaps
-    ++updates_;
-    if (!subSteppingOnly)
-    {
-        near_.clear();
-    }
+    near_.newUpdate(mine.size());
     touching_ = 0;
     smallestGap_ = GREAT;
     label mostContacts = 0;
@@ -366,10 +363,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
     (
         shape_, cloud_.fluidViscosity(), stiffness(), cloud_.particleInertia()
     );
-    if (!subSteppingOnly)
-    {
-        fiberLimits_.clear();
-    }
+    fiberLimits_.newUpdate(nLocal);
     for (label k = 0; k < nLocal; ++k)
     {
         if (!wanted[k])
@@ -378,9 +372,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         }
         const fiberCore::bodyState& i = states_[k];
         bool mayForm = false;
-        nearStates& near = near_(ids_[k]);
-        near.update = updates_;
-        std::vector<label>& list = near.states;
+        std::vector<label>& list = near_.set(k, ids_[k]);
         list.clear();
         std::vector<fiberCore::contactPoint> contacts;
         search_->candidates(k, candidates_);
@@ -464,7 +456,7 @@ void Foam::contactModels::roughContact::update(const bool subSteppingOnly)
         );
         stepLimit_ = min(stepLimit_, own);
         contactsNear_ = contactsNear_ || mayForm;
-        fiberLimits_(ids_[k]) = mayForm ? min(own, lone) : own;
+        fiberLimits_.set(k, ids_[k]) = mayForm ? min(own, lone) : own;
     }
     mostContacts_ = returnReduce(mostContacts, maxOp<label>());
     reduce(stepLimit_, minOp<scalar>());
@@ -484,14 +476,7 @@ void Foam::contactModels::roughContact::addTo
     records_.clear();
 
     const fiberCore::bodyState i(fiberRecord(p).body());
-    const nearStates& near = near_[p.id()];
-    if (near.update != updates_)
-    {
-        FatalErrorInFunction
-            << "fiber " << p.id() << " solves at a sub-step whose contact"
-            << " update did not search for its partners" << exit(FatalError);
-    }
-    for (const label m : near.states)
+    for (const label m : near_[p])
     {
         fiberCore::bodyState j = states_[m];
         j.centre = i.centre + search_->minimumImage(j.centre - i.centre);

@@ -65,7 +65,7 @@ SourceFiles
 #include "reachSearch.H"
 #include "boundBox.H"
 #include "Enum.H"
-#include "HashTable.H"
+#include "localFiberValues.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -124,19 +124,10 @@ class roughContact
         scalar searchRadius_;
         label nFarReaching_;
 
-        //- The states within contact range of a local fiber, and the
-        //  update that found them
-        struct nearStates
-        {
-            label update;
-            std::vector<label> states;
-        };
-
-        //- The updates this run, and per local fiber (by id) its near
-        //  states, kept from update to update for their room (addTo reads
-        //  those of the last update, which wanted every fiber solving)
-        label updates_;
-        HashTable<nearStates, label, Hash<label>> near_;
+        //- Per local fiber the states within contact range, kept from
+        //  update to update for their room (addTo reads those the last
+        //  update set)
+        localFiberValues<std::vector<label>> near_;
 
         //- The contacts of the last addTo
         mutable std::vector<fiberCore::contactRecord> records_;
@@ -158,8 +149,8 @@ class roughContact
         //  gaps against their speeds; true before the first update)
         bool contactsNear_;
 
-        //- Each local fiber's own step limit (stepLimit()), by id
-        HashTable<scalar, label, Hash<label>> fiberLimits_;
+        //- Each local fiber's own step limit (stepLimit())
+        localFiberValues<scalar> fiberLimits_;
 
 
     // Private Member Functions

@@ -17,6 +17,7 @@ License
 #include "fiberRecord.H"
 #include "allProcessors.H"
 #include "DynamicList.H"
+#include "HashSet.H"
 #include "addToRunTimeSelectionTable.H"
 
 #include <cmath>
@@ -109,6 +110,7 @@ Foam::magneticModels::magneticChargeModel::magneticChargeModel
         dict.getOrDefault<scalar>("cutoff", 0),
         dict.getOrDefault<bool>("cutoffEachImage", false)
     },
+    forces_("magnetic action"),
     spread_(false),
     stiffestPair_(0),
     evaluations_(0),
@@ -284,20 +286,22 @@ std::vector<int> Foam::magneticModels::magneticChargeModel::idsOf
 void Foam::magneticModels::magneticChargeModel::holdFarPairs
 (
     const fiberCore::periodicPoleSum& whole,
-    const List<fiberCore::magneticFiber>& mine
+    const List<fiberCore::magneticFiber>& local
 )
 {
-    held_.clear();
     scalar stiffest = 0;
     const std::vector<fiberCore::poleAction> actions
     (
-        actionsOn(whole, mine, {nearRadius_, settings_.cutoff}, true)
+        actionsOn(whole, local, {nearRadius_, settings_.cutoff}, true)
     );
-    forAll(mine, k)
+    held_.setSize(local.size());
+    heldIds_.setSize(local.size());
+    forAll(local, k)
     {
         heldEvaluations_ += actions[k].evaluations;
         stiffest = max(stiffest, actions[k].stiffness);
-        held_.insert(mine[k].id, actions[k]);
+        held_[k] = actions[k];
+        heldIds_[k] = local[k].id;
     }
     reduce(stiffest, maxOp<scalar>());
     const scalar dt = cloud_.mesh().time().deltaTValue();
@@ -316,20 +320,18 @@ void Foam::magneticModels::magneticChargeModel::holdFarPairs
 
 void Foam::magneticModels::magneticChargeModel::handOverHeld
 (
-    const List<fiberRecord>& here,
-    const List<fiberCore::magneticFiber>& mine
+    const List<fiberRecord>& here
 )
 {
-    // Where the local fibers are those held, none departed or arrived
-    // (the usual sub-step, which builds no set of their ids)
-    label heldHere = 0;
-    for (const fiberRecord& r : here)
+    // Where the local fibers are those held, in their order, none departed
+    // or arrived (the usual sub-step, which builds no table of their ids)
+    bool unchanged = heldIds_.size() == here.size();
+    for (label i = 0; unchanged && i < here.size(); ++i)
     {
-        heldHere += held_.found(r.id);
+        unchanged = heldIds_[i] == here[i].id;
     }
-    const bool unchanged =
-        heldHere == here.size() && held_.size() == here.size();
     labelHashSet ids;
+    HashTable<fiberCore::poleAction, label, Hash<label>> kept;
     DynamicList<heldRecord> departed;
     if (!unchanged)
     {
@@ -338,35 +340,59 @@ void Foam::magneticModels::magneticChargeModel::handOverHeld
         {
             ids.insert(r.id);
         }
-        forAllConstIters(held_, iter)
+        kept.resize(2*here.size());
+        forAll(heldIds_, i)
         {
-            if (!ids.found(iter.key()))
+            if (heldIds_[i] < 0)
             {
-                departed.append(heldRecord(iter.key(), iter.val()));
+                continue;
             }
-        }
-        for (const heldRecord& r : departed)
-        {
-            held_.erase(r.id);
+            if (ids.found(heldIds_[i]))
+            {
+                kept.insert(heldIds_[i], held_[i]);
+            }
+            else
+            {
+                departed.append(heldRecord(heldIds_[i], held_[i]));
+            }
         }
     }
     for (const heldRecord& r : cloud_.halo().handOver(departed))
     {
         if (ids.found(r.id))
         {
-            held_.insert(r.id, r.action());
+            kept.insert(r.id, r.action());
         }
     }
-    for (const fiberCore::magneticFiber& f : mine)
+    if (!unchanged)
     {
-        if (!held_.found(f.id))
+        held_.setSize(here.size());
+        heldIds_.setSize(here.size());
+        forAll(here, i)
         {
-            FatalErrorInFunction
-                << "fiber " << f.id << " crossed from a processor more than"
-                << " a cell away within a sub-step, without its held pole"
-                << " pairs: lower deltaT" << exit(FatalError);
+            const auto iter = kept.cfind(here[i].id);
+            heldIds_[i] = iter.found() ? here[i].id : -1;
+            held_[i] = iter.found() ? *iter : fiberCore::poleAction::zero();
         }
     }
+}
+
+
+const fiberCore::poleAction&
+Foam::magneticModels::magneticChargeModel::heldOn
+(
+    const label i,
+    const fiberCore::magneticFiber& f
+) const
+{
+    if (heldIds_[i] != f.id)
+    {
+        FatalErrorInFunction
+            << "fiber " << f.id << " crossed from a processor more than"
+            << " a cell away within a sub-step, without its held pole"
+            << " pairs: lower deltaT" << exit(FatalError);
+    }
+    return held_[i];
 }
 
 
@@ -418,16 +444,17 @@ void Foam::magneticModels::magneticChargeModel::update
 )
 {
     const List<fiberRecord>& records = cloud_.fiberRecords();
-    // The local fibers whose actions are needed
+    // The local fibers whose actions are needed, and their places among
+    // the records
     DynamicList<fiberCore::magneticFiber> mine(records.size());
-    label i = 0;
+    DynamicList<label> places(records.size());
     for (const fiberParticle& p : cloud_)
     {
         if (!subSteppingOnly || p.subStepping())
         {
-            mine.append(records[i].magnetic());
+            mine.append(records[p.place()].magnetic());
+            places.append(p.place());
         }
-        ++i;
     }
     // The pairs summed at this sub-step: within the cut-off, or nearer
     // than nearRadius with the rest held; the whole sum, where needed
@@ -460,13 +487,10 @@ void Foam::magneticModels::magneticChargeModel::update
     }
     else if (holding)
     {
-        handOverHeld(records, mine);
+        handOverHeld(records);
     }
 
-    if (!subSteppingOnly)
-    {
-        forces_.clear();
-    }
+    forces_.newUpdate(records.size());
     stiffestPair_ = 0;
     const bool check = checkCutoff_ && settings_.cutoff > 0;
     scalar error = 0, scale = 0;
@@ -484,7 +508,7 @@ void Foam::magneticModels::magneticChargeModel::update
         {
             // The stiffness of the pairs summed at each sub-step
             const scalar stiffness = action.stiffness;
-            action += held_[f.id];
+            action += heldOn(places[k], f);
             action.stiffness = stiffness;
             if (checkHeldPairs_)
             {
@@ -496,7 +520,7 @@ void Foam::magneticModels::magneticChargeModel::update
                 heldScale_ = max(heldScale_, exact.norm());
             }
         }
-        forces_(f.id) = action;
+        forces_.set(places[k], f.id) = action;
         if (check)
         {
             const fiberCore::vector3 direct(sum.actionOn(f, {0, 0}).force);
@@ -556,7 +580,7 @@ Foam::scalar Foam::magneticModels::magneticChargeModel::stepLimit
     const fiberParticle& p
 ) const
 {
-    return min(maxDeltaT(), stepLimitOfPairs(forces_[p.id()].stiffness));
+    return min(maxDeltaT(), stepLimitOfPairs(forces_[p].stiffness));
 }
 
 
@@ -626,7 +650,7 @@ void Foam::magneticModels::magneticChargeModel::addTo
     fiberCore::fiberMotionSystem& system
 ) const
 {
-    const fiberCore::poleAction& action = forces_[p.id()];
+    const fiberCore::poleAction& action = forces_[p];
     system.addForce(action.force);
     system.addTorque(action.torque);
     if (fieldTorque_)
@@ -679,7 +703,7 @@ Foam::magneticModels::magneticChargeModel::wallForces
     const fiberParticle& p
 ) const
 {
-    const fiberCore::poleAction& action = forces_[p.id()];
+    const fiberCore::poleAction& action = forces_[p];
     return FixedList<vector, 2>
     ({
         toFoam(action.wallForces[0]), toFoam(action.wallForces[1])
@@ -693,7 +717,7 @@ Foam::magneticModels::magneticChargeModel::pairStress
     const fiberParticle& p
 ) const
 {
-    return forces_[p.id()].stress;
+    return forces_[p].stress;
 }
 
 

@@ -75,7 +75,7 @@ SourceFiles
 #include "fiberRecord.H"
 #include "periodicPoleSum.H"
 #include "vector.H"
-#include "HashTable.H"
+#include "localFiberValues.H"
 #include "DynamicList.H"
 #include "Enum.H"
 
@@ -118,16 +118,20 @@ class magneticChargeModel
         //- The pole sum's settings (the magnetisation M among them)
         fiberCore::poleSumSettings settings_;
 
-        //- The pole forces' action on the local fibers, by id
-        HashTable<fiberCore::poleAction, label, Hash<label>> forces_;
+        //- The pole forces' action on the local fibers
+        localFiberValues<fiberCore::poleAction> forces_;
 
         //- The sum of the pairs taken at every sub-step, and the whole
         //  sum where pairs are held
         std::unique_ptr<fiberCore::periodicPoleSum> sum_;
         std::unique_ptr<fiberCore::periodicPoleSum> wholeSum_;
 
-        //- The held pairs' share of it, summed at the fluid step's start
-        HashTable<fiberCore::poleAction, label, Hash<label>> held_;
+        //- The held pairs' share of it, summed at the fluid step's start,
+        //  in the order of the local fibers' records (of their ids,
+        //  heldIds_; -1 for a fiber that arrived without it) at the last
+        //  update, and handed over where the records changed
+        DynamicList<fiberCore::poleAction> held_;
+        DynamicList<label> heldIds_;
 
         //- Room for an update's partners' magnetic states (partnersOf),
         //  kept between updates
@@ -193,13 +197,17 @@ class magneticChargeModel
         );
 
         //- Hand the held pairs of the fibers that left this processor
-        //  during the step to the one they went to; stop if one of mine
-        //  (to update) has none
-        void handOverHeld
+        //  during the step to the one they went to, and take those of
+        //  the fibers that came, where the local fibers changed
+        void handOverHeld(const List<fiberRecord>& here);
+
+        //- The held pairs' action on fiber f at place i of the records;
+        //  stop if it has none
+        const fiberCore::poleAction& heldOn
         (
-            const List<fiberRecord>& here,
-            const List<fiberCore::magneticFiber>& mine
-        );
+            const label i,
+            const fiberCore::magneticFiber& f
+        ) const;
 
         //- The fibers whose pairs with this processor's are summed: its
         //  own, then the halo within reach (the cut-off, or nearRadius at
@@ -215,12 +223,13 @@ class magneticChargeModel
             std::vector<fiberCore::magneticFiber>& fibers
         ) const;
 
-        //- Sum the held pairs of the local fibers into held_; stop if
-        //  the fluid step is beyond their stable step
+        //- Sum the held pairs of the local fibers (all of them, in the
+        //  records' order) into held_; stop if the fluid step is beyond
+        //  their stable step
         void holdFarPairs
         (
             const fiberCore::periodicPoleSum& whole,
-            const List<fiberCore::magneticFiber>& mine
+            const List<fiberCore::magneticFiber>& local
         );
 
 
