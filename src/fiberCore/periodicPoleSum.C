@@ -648,8 +648,11 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     wanted.resize(N, 0);
     reacted.resize(N, 0);
     all.resize(N, poleAction::zero());
-    // The wanted fibers visited in the bins' order, whose neighbours lie
-    // together in memory; a refused call leaves no fiber marked
+    // The wanted fibers visited in the order given: ordered by position
+    // along a space-filling curve (the cloud's), the bins around one fiber
+    // are mostly those around the last, where the bins' own order (rows)
+    // sweeps through planes of them larger than the cache; a refused call
+    // leaves no fiber marked
     std::vector<std::size_t> places;
     places.reserve(ids.size());
     const auto refuse = [&](const std::string& why)
@@ -675,8 +678,6 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         wanted[i] = 1;
         places.push_back(i);
     }
-    std::vector<std::size_t> visits(places);
-    std::sort(visits.begin(), visits.end());
     for (std::size_t j = 0; shared && j < N; ++j)
     {
         if (bool(wanted[j]) != (processor_[j] == me_))
@@ -704,7 +705,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     };
     // The partners reacted on that are not wanted, to reset after
     std::vector<std::size_t> partners;
-    for (const std::size_t i : visits)
+    for (const std::size_t i : places)
     {
         const magneticFiber& f = fibers_[i];
         const auto poles = magneticCharges::poles

@@ -411,7 +411,7 @@ public:
         //- The same for the fibers of the given (distinct) ids, in their
         //  order: each pair of two of them summed once (both actions from
         //  one evaluation) where the cell list serves the range, else fiber
-        //  by fiber
+        //  by fiber; ids ordered by position keep the cache warm
         std::vector<poleAction> actionsOn
         (
             const std::vector<int>& ids,
