@@ -651,16 +651,37 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     // The wanted fibers visited in the order given: ordered by position
     // along a space-filling curve (the cloud's), the bins around one fiber
     // are mostly those around the last, where the bins' own order (rows)
-    // sweeps through planes of them larger than the cache; a refused call
-    // leaves no fiber marked
-    std::vector<std::size_t> places;
-    places.reserve(ids.size());
-    const auto refuse = [&](const std::string& why)
+    // sweeps through planes of them larger than the cache. The partners
+    // reacted on that are not wanted, to reset after. Whatever stops the
+    // call (a refusal, an allocation that fails) leaves no fiber marked
+    // and no action kept for the next
+    std::vector<std::size_t> places, partners;
+    struct unmarkOnStop
     {
-        for (const std::size_t i : places)
+        std::vector<char>& wanted;
+        std::vector<char>& reacted;
+        std::vector<poleAction>& all;
+        const std::vector<std::size_t>& places;
+        const std::vector<std::size_t>& partners;
+        bool finished;
+
+        ~unmarkOnStop()
         {
-            wanted[i] = 0;
+            for (std::size_t k = 0; !finished && k < places.size(); ++k)
+            {
+                wanted[places[k]] = 0;
+                all[places[k]] = poleAction::zero();
+            }
+            for (std::size_t k = 0; !finished && k < partners.size(); ++k)
+            {
+                reacted[partners[k]] = 0;
+                all[partners[k]] = poleAction::zero();
+            }
         }
+    } unmark{wanted, reacted, all, places, partners, false};
+    places.reserve(ids.size());
+    const auto refuse = [](const std::string& why)
+    {
         throw std::invalid_argument("periodicPoleSum: " + why);
     };
     for (const int id : ids)
@@ -675,8 +696,8 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         {
             refuse("fiber " + std::to_string(id) + " asked for twice");
         }
-        wanted[i] = 1;
         places.push_back(i);
+        wanted[i] = 1;
     }
     for (std::size_t j = 0; shared && j < N; ++j)
     {
@@ -703,8 +724,6 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         const bool even = (fibers_[i].id + fibers_[j].id) % 2 == 0;
         return even == (me_ < processor_[j]);
     };
-    // The partners reacted on that are not wanted, to reset after
-    std::vector<std::size_t> partners;
     for (const std::size_t i : places)
     {
         const magneticFiber& f = fibers_[i];
@@ -726,16 +745,16 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
                         // The reaction where the partner's action is
                         // wanted, here or on its processor
                         const bool react = wanted[j] || shared;
+                        if (react && !wanted[j] && !reacted[j])
+                        {
+                            partners.push_back(j);
+                            reacted[j] = 1;
+                        }
                         addPartner
                         (
                             f, poles, j, fibers_[j].centre + offset, range,
                             all[i], react ? &all[j] : nullptr
                         );
-                        if (react && !wanted[j] && !reacted[j])
-                        {
-                            reacted[j] = 1;
-                            partners.push_back(j);
-                        }
                     }
                 }
             }
@@ -768,6 +787,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         all[j] = poleAction::zero();
         reacted[j] = 0;
     }
+    unmark.finished = true;
     return actions;
 }
 
