@@ -79,7 +79,8 @@ class fiberParticle
         scalar nextSolve_;
 
         //- Its place among the cloud's records of this sub-step
-        //  (fiberCloud::recordFibers; not written, set at each sub-step)
+        //  (fiberCloud::recordFibers; not written to the case, carried
+        //  through transfers but set again at each sub-step)
         label place_;
 
 
