@@ -82,11 +82,21 @@ fiberCore::boxKernel::boxKernel
 fiberCore::boxKernel::stencil
 fiberCore::boxKernel::weights(const Eigen::Vector3d& p) const
 {
-    std::array<weights1D, 3> w;
+    // In each direction the two cells' wrapped index, unwrapped centre and
+    // weight
+    std::array<std::array<int, 2>, 3> index;
+    std::array<std::array<double, 2>, 3> centre, weight;
     for (int d = 0; d < 3; ++d)
     {
         const double s = (p(d) - origin_(d))/spacing_(d) - 0.5;
-        w[d] = linearWeights(s, n_[d], periodic_[d]);
+        const weights1D w = linearWeights(s, n_[d], periodic_[d]);
+        for (int corner = 0; corner < 2; ++corner)
+        {
+            const int i = w.lower + corner;
+            index[d][corner] = wrap(i, n_[d]);
+            centre[d][corner] = origin_(d) + (i + 0.5)*spacing_(d);
+        }
+        weight[d] = {1 - w.upper, w.upper};
     }
 
     stencil result;
@@ -97,17 +107,11 @@ fiberCore::boxKernel::weights(const Eigen::Vector3d& p) const
         {
             for (int i = 0; i < 2; ++i)
             {
-                const std::array<int, 3> corner{i, j, k};
                 kernelWeight& cell = result[entry++];
-                cell.weight = 1;
-                for (int d = 0; d < 3; ++d)
-                {
-                    const int index = w[d].lower + corner[d];
-                    cell.ijk[d] = wrap(index, n_[d]);
-                    cell.centre(d) = origin_(d) + (index + 0.5)*spacing_(d);
-                    cell.weight *=
-                        corner[d] ? w[d].upper : 1 - w[d].upper;
-                }
+                cell.ijk = {index[0][i], index[1][j], index[2][k]};
+                cell.centre =
+                    Eigen::Vector3d(centre[0][i], centre[1][j], centre[2][k]);
+                cell.weight = weight[0][i]*weight[1][j]*weight[2][k];
             }
         }
     }

@@ -10,6 +10,7 @@ License
 #include "fiberMotionSystem.H"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -17,7 +18,8 @@ License
 fiberCore::fiberMotionSystem::fiberMotionSystem()
 :
     A_(Eigen::Matrix<double, 6, 6>::Zero()),
-    b_(Eigen::Matrix<double, 6, 1>::Zero())
+    b_(Eigen::Matrix<double, 6, 1>::Zero()),
+    factorised_(false)
 {}
 
 
@@ -39,6 +41,7 @@ void fiberCore::fiberMotionSystem::addInertia
         (shape.inertiaParallel() - shape.inertiaPerpendicular())
        *(zDot*z0.transpose() + z0*zDot.transpose());
 
+    factorised_ = false;
     A_.topLeftCorner<3, 3>() += (m/dt)*tensor3::Identity();
     A_.bottomRightCorner<3, 3>() += IDot0 + I0/dt;
     b_.head<3>() += (m/dt)*v0;
@@ -65,6 +68,7 @@ void fiberCore::fiberMotionSystem::addLinearForce
     const vector3& F0
 )
 {
+    factorised_ = false;
     A_.topLeftCorner<3, 3>() += Kv;
     A_.topRightCorner<3, 3>() += Kw;
     b_.head<3>() += F0;
@@ -78,21 +82,22 @@ void fiberCore::fiberMotionSystem::addLinearTorque
     const vector3& T0
 )
 {
+    factorised_ = false;
     A_.bottomLeftCorner<3, 3>() += Kv;
     A_.bottomRightCorner<3, 3>() += Kw;
     b_.tail<3>() += T0;
 }
 
 
-Eigen::Matrix<double, 6, Eigen::Dynamic>
-fiberCore::fiberMotionSystem::solveFor
-(
-    const Eigen::Matrix<double, 6, Eigen::Dynamic>& rhs
-) const
+void fiberCore::fiberMotionSystem::factorise() const
 {
+    if (factorised_)
+    {
+        return;
+    }
+
     // Forces and torques differ by a length squared in scale: equilibrate
     // with the diagonal before judging singularity
-    Eigen::Matrix<double, 6, 1> scale;
     for (int k = 0; k < 6; ++k)
     {
         const double a = std::abs(A_(k, k));
@@ -104,16 +109,19 @@ fiberCore::fiberMotionSystem::solveFor
                 " inertia nor hydrodynamic resistance"
             );
         }
-        scale(k) = 1/std::sqrt(a);
+        scale_(k) = 1/std::sqrt(a);
     }
-    const Eigen::Matrix<double, 6, 6> S =
-        scale.asDiagonal()*A_*scale.asDiagonal();
-    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(S);
-    if (!lu.isInvertible())
+    lu_.compute(scale_.asDiagonal()*A_*scale_.asDiagonal());
+
+    // The equilibrated matrix has a unit diagonal: a pivot at round-off
+    // of that is a singular system
+    const double smallestPivot =
+        lu_.matrixLU().diagonal().cwiseAbs().minCoeff();
+    if (!(smallestPivot > 64*std::numeric_limits<double>::epsilon()))
     {
         throw std::runtime_error("fiber motion system is singular");
     }
-    return scale.asDiagonal()*lu.solve(scale.asDiagonal()*rhs);
+    factorised_ = true;
 }
 
 
@@ -233,7 +241,7 @@ fiberCore::tensor3 fiberCore::fiberMotionSystem::heldDrag
 {
     // A uniform change du of the fluid velocity adds drag*du to the force
     // rows; the fiber answers with dv = (A^-1)_vv drag du
-    Eigen::Matrix<double, 6, Eigen::Dynamic> rhs(6, 3);
+    Eigen::Matrix<double, 6, 3> rhs;
     rhs.topRows<3>() = drag;
     rhs.bottomRows<3>().setZero();
     const tensor3 dvdu = solveFor(rhs).topRows<3>();

@@ -20,7 +20,10 @@ Description
     explicitly or as linear laws F = F0 - K_v v - K_w omega, whose
     resistance moves to the left-hand side. heldDrag() gives how much of a
     drag law's change with the fluid velocity the solved fiber passes on:
-    the stiffness of its exchange with the fluid.
+    the stiffness of its exchange with the fluid. The matrix, equilibrated
+    by its diagonal, is factorised (LU with partial pivoting) at the first
+    solve and the factors kept for the solves that follow until a law
+    changes it.
 
 SourceFiles
     fiberMotionSystem.C
@@ -72,15 +75,29 @@ class fiberMotionSystem
         Eigen::Matrix<double, 6, 6> A_;
         Eigen::Matrix<double, 6, 1> b_;
 
+        //- The factors of the equilibrated matrix S = D A D, D the
+        //  diagonal scale, once factorised (since the last change of A)
+        mutable Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu_;
+        mutable Eigen::Matrix<double, 6, 1> scale_;
+        mutable bool factorised_;
+
 
     // Private member functions
 
-        //- Solve A x = rhs for each column of rhs, equilibrated by the
-        //  diagonal; throws std::runtime_error if singular
-        Eigen::Matrix<double, 6, Eigen::Dynamic> solveFor
+        //- Factorise A unless it is; throws std::runtime_error if singular
+        void factorise() const;
+
+        //- Solve A x = rhs for each column of rhs; throws
+        //  std::runtime_error if singular
+        template<int Columns>
+        Eigen::Matrix<double, 6, Columns> solveFor
         (
-            const Eigen::Matrix<double, 6, Eigen::Dynamic>& rhs
-        ) const;
+            const Eigen::Matrix<double, 6, Columns>& rhs
+        ) const
+        {
+            factorise();
+            return scale_.asDiagonal()*lu_.solve(scale_.asDiagonal()*rhs);
+        }
 
 
 public:
