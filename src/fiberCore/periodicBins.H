@@ -26,7 +26,9 @@ SourceFiles
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -114,13 +116,16 @@ public:
         //  shift that brings its points next to p. A bin is visited once
         //  per shift (more than once where a periodic direction has fewer
         //  than 2 reach + 1 bins); every point within reach times the bin
-        //  size of p is found at its nearest image.
+        //  size of p is found at its nearest image. With a radius > 0,
+        //  the bins whose points all lie farther than it from p (at that
+        //  shift) are left out.
         template<class Visitor>
         void forBinsAround
         (
             const Eigen::Vector3d& p,
             int reach,
-            const Visitor& visit
+            const Visitor& visit,
+            double radius = 0
         ) const;
 
         //- Separation d shifted by periods to the nearest image
@@ -138,15 +143,25 @@ void fiberCore::periodicBins::forBinsAround
 (
     const Eigen::Vector3d& p,
     const int reach,
-    const Visitor& visit
+    const Visitor& visit,
+    const double radius
 ) const
 {
-    // In each direction the bins within reach, and their shifts
+    // In each direction the bins within reach, their shifts, and the
+    // squared gap from p to the bin (its points, unwrapped by the shift,
+    // lie in [origin + i h, origin + (i + 1) h), the bins at a wall's end
+    // extended beyond it, where points past the wall are clamped)
     if (reach > maxReach)
     {
         throw std::invalid_argument("periodicBins: reach beyond maxReach");
     }
-    std::array<std::array<std::pair<int, double>, 2*maxReach + 1>, 3> around;
+    struct binAround
+    {
+        int bin;
+        double shift;
+        double gap2;
+    };
+    std::array<std::array<binAround, 2*maxReach + 1>, 3> around;
     std::array<int, 3> count{0, 0, 0};
     for (int d = 0; d < 3; ++d)
     {
@@ -154,33 +169,49 @@ void fiberCore::periodicBins::forBinsAround
         for (int i = c - reach; i <= c + reach; ++i)
         {
             const int wrapped = ((i % n_[d]) + n_[d]) % n_[d];
-            if (periodic_[d])
+            if (!periodic_[d] && i != wrapped)
             {
-                around[d][count[d]++] =
-                    {wrapped, L_(d)*((i - wrapped)/n_[d])};
+                continue;
             }
-            else if (i == wrapped)
+            const double lower = origin_(d) + i*binSize_(d);
+            const double gap =
+                !periodic_[d] && (i == 0 || i == n_[d] - 1)
+              ? 0
+              : std::max({lower - p(d), p(d) - lower - binSize_(d), 0.0});
+            around[d][count[d]++] =
             {
-                around[d][count[d]++] = {i, 0};
-            }
+                wrapped, periodic_[d] ? L_(d)*((i - wrapped)/n_[d]) : 0,
+                gap*gap
+            };
         }
     }
+    // Left out: bins beyond the radius by more than the round-off of a
+    // point's bin
+    const double beyond =
+        radius > 0
+      ? radius*radius*(1 + 1e-8)
+      : std::numeric_limits<double>::max();
     for (int k = 0; k < count[2]; ++k)
     {
         for (int j = 0; j < count[1]; ++j)
         {
+            const double gap2 = around[1][j].gap2 + around[2][k].gap2;
             const std::size_t row =
-                std::size_t(n_[0])*(around[1][j].first
-              + std::size_t(n_[1])*around[2][k].first);
+                std::size_t(n_[0])*(around[1][j].bin
+              + std::size_t(n_[1])*around[2][k].bin);
             for (int i = 0; i < count[0]; ++i)
             {
+                if (gap2 + around[0][i].gap2 > beyond)
+                {
+                    continue;
+                }
                 visit
                 (
-                    around[0][i].first + row,
+                    around[0][i].bin + row,
                     Eigen::Vector3d
                     (
-                        around[0][i].second, around[1][j].second,
-                        around[2][k].second
+                        around[0][i].shift, around[1][j].shift,
+                        around[2][k].shift
                     )
                 );
             }

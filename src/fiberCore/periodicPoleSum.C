@@ -161,18 +161,23 @@ void fiberCore::periodicPoleSum::forcesOf
 }
 
 
-void fiberCore::periodicPoleSum::realForcesOf
+void fiberCore::periodicPoleSum::addRealPair
 (
+    const magneticFiber& f,
     const std::array<magneticPole, 2>& poles,
-    const double radius,
     const std::size_t j,
-    const vector3& c,
-    rangeForces& forces
+    const vector3& d,
+    poleAction& action,
+    poleAction* reaction
 ) const
 {
+    // The four pole pairs, and from them both actions directly: no
+    // images, so no ranges and no walls' shares to keep apart
+    const double radius = 0.5*f.diameter;
+    const vector3 c(f.centre + d);
     double stiffness = 0;
-    forces.onPole = {vector3::Zero(), vector3::Zero()};
-    forces.ofRange.fill(vector3::Zero());
+    vector3 onPole0(vector3::Zero()), onPole1(vector3::Zero());
+    std::array<vector3, 2> ofSource;
     for (int b = 0; b < 2; ++b)
     {
         const magneticPole& source = realPoles_[2*j + b];
@@ -185,12 +190,28 @@ void fiberCore::periodicPoleSum::realForcesOf
         (
             magneticCharges::coulomb(poles[1], charge, radius, stiffness)
         );
-        forces.onPole[0] += F0;
-        forces.onPole[1] += F1;
-        forces.ofRange[nKinds*b + real_] = F0 + F1;
+        onPole0 += F0;
+        onPole1 += F1;
+        ofSource[b] = F0 + F1;
     }
-    forces.stiffness = stiffness;
-    forces.evaluations = 4;
+    const vector3 F(ofSource[0] + ofSource[1]);
+    action.force += onPole0 + onPole1;
+    action.torque +=
+        (poles[0].position - f.centre).cross(onPole0)
+      + (poles[1].position - f.centre).cross(onPole1);
+    action.stress += pairVirial(0.5*(f.centre - c), F);
+    action.stiffness = std::max(action.stiffness, stiffness);
+    action.evaluations += 4;
+    if (reaction)
+    {
+        for (int b = 0; b < 2; ++b)
+        {
+            reaction->force -= ofSource[b];
+            reaction->torque -= realPoles_[2*j + b].position.cross(ofSource[b]);
+        }
+        reaction->stress += pairVirial(0.5*d, -F);
+        reaction->stiffness = std::max(reaction->stiffness, stiffness);
+    }
 }
 
 
@@ -305,30 +326,27 @@ void fiberCore::periodicPoleSum::addPair
 ) const
 {
     // Without images in reach, the real poles alone (stored apart)
-    rangeForces forces;
     if
     (
         !settings_.wallImages
      || (range && !imagesReach(f.centre, d, *range))
     )
     {
-        if (range && !inRange(d, *range))
+        if (!range || inRange(d, *range))
         {
-            return;
+            addRealPair(f, poles, j, d, action, reaction);
         }
-        realForcesOf(poles, 0.5*f.diameter, j, f.centre + d, forces);
+        return;
     }
-    else
+    rangeForces forces;
+    forcesOf
+    (
+        poles, 0.5*f.diameter, sources_.data(), shifts_.data(),
+        first_.data() + nRanges*j, f.centre, d, range, forces
+    );
+    if (forces.evaluations == 0)
     {
-        forcesOf
-        (
-            poles, 0.5*f.diameter, sources_.data(), shifts_.data(),
-            first_.data() + nRanges*j, f.centre, d, range, forces
-        );
-        if (forces.evaluations == 0)
-        {
-            return;
-        }
+        return;
     }
     addTo(f, poles, forces, f.centre + d, action);
     if (reaction)
@@ -564,7 +582,8 @@ fiberCore::poleAction fiberCore::periodicPoleSum::actionOn
                         );
                     }
                 }
-            }
+            },
+            range.outer
         );
     }
     else
@@ -757,7 +776,8 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
                         );
                     }
                 }
-            }
+            },
+            range.outer
         );
     }
     for (const std::size_t i : places)

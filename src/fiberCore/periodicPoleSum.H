@@ -274,14 +274,16 @@ class periodicPoleSum
             rangeForces& forces
         ) const;
 
-        //- The same for fiber j's real poles alone, centred at c
-        void realForcesOf
+        //- Add fiber j's real poles alone at separation d from f, and to
+        //  reaction (if given) their reaction on j
+        void addRealPair
         (
+            const magneticFiber& f,
             const std::array<magneticPole, 2>& poles,
-            double radius,
             std::size_t j,
-            const vector3& c,
-            rangeForces& forces
+            const vector3& d,
+            poleAction& action,
+            poleAction* reaction
         ) const;
 
         //- Whether any wall image of a fiber at separation d from centre
