@@ -488,10 +488,12 @@ void fiberCore::periodicPoleSum::setFibers
         }
         std::vector<std::size_t>& next = binFill_;
         next.assign(binStart_.begin(), binStart_.end() - 1);
+        binOfPlace_.resize(fibers.size());
         for (std::size_t j = 0; j < fibers.size(); ++j)
         {
             const std::size_t k = next[binOfFiber_[j]]++;
             fibers_[k] = fibers[j];
+            binOfPlace_[k] = binOfFiber_[j];
             if (!processors.empty())
             {
                 processor_[k] = processors[j];
@@ -664,9 +666,11 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
     std::vector<char>& wanted = wanted_;
     std::vector<char>& reacted = reacted_;
     std::vector<poleAction>& all = all_;
+    std::vector<std::size_t>& wantedInBin = wantedInBin_;
     wanted.resize(N, 0);
     reacted.resize(N, 0);
     all.resize(N, poleAction::zero());
+    wantedInBin.resize(bins_->size(), 0);
     // The wanted fibers visited in the order given: ordered by position
     // along a space-filling curve (the cloud's), the bins around one fiber
     // are mostly those around the last, where the bins' own order (rows)
@@ -680,6 +684,8 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         std::vector<char>& wanted;
         std::vector<char>& reacted;
         std::vector<poleAction>& all;
+        std::vector<std::size_t>& wantedInBin;
+        const std::vector<std::size_t>& binOfPlace;
         const std::vector<std::size_t>& places;
         const std::vector<std::size_t>& partners;
         bool finished;
@@ -690,6 +696,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
             {
                 wanted[places[k]] = 0;
                 all[places[k]] = poleAction::zero();
+                wantedInBin[binOfPlace[places[k]]] = 0;
             }
             for (std::size_t k = 0; !finished && k < partners.size(); ++k)
             {
@@ -697,7 +704,11 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
                 all[partners[k]] = poleAction::zero();
             }
         }
-    } unmark{wanted, reacted, all, places, partners, false};
+    } unmark
+    {
+        wanted, reacted, all, wantedInBin, binOfPlace_, places, partners,
+        false
+    };
     places.reserve(ids.size());
     const auto refuse = [](const std::string& why)
     {
@@ -717,6 +728,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         }
         places.push_back(i);
         wanted[i] = 1;
+        ++wantedInBin[binOfPlace_[i]];
     }
     for (std::size_t j = 0; shared && j < N; ++j)
     {
@@ -750,13 +762,21 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         (
             f.centre, f.axis, f.length, f.diameter, settings_.M, settings_.eH
         );
+        const std::size_t ownBin = binOfPlace_[i];
         bins_->forBinsAround
         (
             f.centre, binReach,
             [&](const std::size_t bin, const vector3& shift)
             {
-                const vector3 offset(shift - f.centre);
+                // A bin before the fiber's own holds fibers placed before
+                // it: where all are wanted, their pairs with it are
+                // evaluated from them
                 const std::size_t end = binStart_[bin + 1];
+                if (bin < ownBin && wantedInBin[bin] == end - binStart_[bin])
+                {
+                    return;
+                }
+                const vector3 offset(shift - f.centre);
                 for (std::size_t j = binStart_[bin]; j < end; ++j)
                 {
                     if (evaluatedHere(i, j))
@@ -797,6 +817,7 @@ std::vector<fiberCore::poleAction> fiberCore::periodicPoleSum::pairsOnce
         actions.push_back(all[i]);
         all[i] = poleAction::zero();
         wanted[i] = 0;
+        wantedInBin[binOfPlace_[i]] = 0;
     }
     std::sort(partners.begin(), partners.end());
     for (const std::size_t j : partners)

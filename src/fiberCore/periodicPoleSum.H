@@ -217,6 +217,9 @@ class periodicPoleSum
         std::vector<std::size_t> binOfFiber_;
         std::vector<std::size_t> binFill_;
 
+        //- The bin of the fiber at each place of fibers_
+        std::vector<std::size_t> binOfPlace_;
+
         //- The bins' smallest size asked for when they were made
         double binSize_;
 
@@ -233,6 +236,10 @@ class periodicPoleSum
         mutable std::vector<poleAction> all_;
         mutable std::vector<char> wanted_;
         mutable std::vector<char> reacted_;
+
+        //- Room for pairsOnce's count of the wanted fibers in each bin
+        //  (zero outside a call)
+        mutable std::vector<std::size_t> wantedInBin_;
 
 
     // Private member functions
