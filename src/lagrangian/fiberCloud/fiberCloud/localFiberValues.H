@@ -89,23 +89,29 @@ public:
             return e.value;
         }
 
-        //- The value this update set for fiber p
-        const Type& operator[](const fiberParticle& p) const
+        //- The value this update set for the fiber of the given id at the
+        //  given place; stop if it set none
+        const Type& at(const label place, const label id) const
         {
-            const label place = p.place();
             if
             (
                 place < 0 || place >= entries_.size()
-             || entries_[place].id != p.id()
+             || entries_[place].id != id
              || entries_[place].update != update_
             )
             {
                 FatalErrorInFunction
-                    << "fiber " << p.id() << " asks for its " << name_
+                    << "fiber " << id << " asks for its " << name_
                     << " at a sub-step whose update did not set them"
                     << exit(FatalError);
             }
             return entries_[place].value;
+        }
+
+        //- The value this update set for fiber p
+        const Type& operator[](const fiberParticle& p) const
+        {
+            return at(p.place(), p.id());
         }
 };
 
