@@ -113,11 +113,18 @@ void fiberCore::fiberMotionSystem::factorise() const
     }
     lu_.compute(scale_.asDiagonal()*A_*scale_.asDiagonal());
 
-    // The equilibrated matrix has a unit diagonal: a pivot at round-off
-    // of that is a singular system
-    const double smallestPivot =
-        lu_.matrixLU().diagonal().cwiseAbs().minCoeff();
-    if (!(smallestPivot > 64*std::numeric_limits<double>::epsilon()))
+    // A pivot at round-off of the largest (of the unit diagonal, or of
+    // the off-diagonal couplings where they are larger) is a singular
+    // system
+    const Eigen::Matrix<double, 6, 1> pivots =
+        lu_.matrixLU().diagonal().cwiseAbs();
+    if
+    (
+        !(
+            pivots.minCoeff()
+          > 64*std::numeric_limits<double>::epsilon()*pivots.maxCoeff()
+        )
+    )
     {
         throw std::runtime_error("fiber motion system is singular");
     }

@@ -324,6 +324,31 @@ TEST(fiberMotion, singularSystemIsRefused)
     EXPECT_THROW(system.solve(v, omega), std::runtime_error);
 }
 
+// A system of rank 3 whose diagonal is all there (the torques resisting
+// omega as c^2 t and coupled to v by c, the forces resisting v + c omega:
+// singular at t = 1, for any scale c of the couplings) is refused; one a
+// little off it is solved
+TEST(fiberMotion, rankDeficientSystemIsRefused)
+{
+    const tensor3 I(tensor3::Identity());
+    const vector3 F(1, 2, 3);
+    auto forceResidual = [&](const double t, const double c)
+    {
+        fiberMotionSystem system;
+        system.addLinearForce(I, c*I, F);
+        system.addLinearTorque(c*I, t*c*c*I, vector3(3, 2, 1));
+        vector3 v, omega;
+        system.solve(v, omega);
+        return (v + c*omega - F).norm()/F.norm();
+    };
+    for (const double c : {1.0, 1e4, 1e-4})
+    {
+        EXPECT_THROW(forceResidual(1, c), std::runtime_error) << c;
+        EXPECT_LT(forceResidual(1 + 1e-6, c), 1e-8) << c;
+        EXPECT_LT(forceResidual(2, c), 1e-12) << c;
+    }
+}
+
 // The held drag (the exchange stiffness the two-way coupling takes
 // implicitly) against its three limits, and against a finite difference
 // of the solved drag force in the fluid velocity
