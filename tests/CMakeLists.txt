@@ -97,9 +97,9 @@ set_tests_properties(tutorial.magnetorheology PROPERTIES LABELS tutorial
 
 # The models' per-fiber values by place and their stop on a value the
 # update did not set (tests/fiberCloud, built by Allwmake)
-add_test(NAME case.localFiberValues
+add_test(NAME unit.localFiberValues
          COMMAND bash -c ". ${FIBERFOAM_DIR}/etc/bashrc && localFiberValuesTest")
-set_tests_properties(case.localFiberValues PROPERTIES LABELS case TIMEOUT 60)
+set_tests_properties(unit.localFiberValues PROPERTIES TIMEOUT 60)
 
 # OpenFOAM-level tests (tests/cases): each script runs a solver on a case
 # (tests/cases/fiberBox for the fiber cloud) and asserts physics, exact

@@ -9,6 +9,8 @@ License
 
 #include "fiberMotionSystem.H"
 
+#include "formatNumber.H"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -113,20 +115,17 @@ void fiberCore::fiberMotionSystem::factorise() const
     }
     lu_.compute(scale_.asDiagonal()*A_*scale_.asDiagonal());
 
-    // A pivot at round-off of the largest (of the unit diagonal, or of
-    // the off-diagonal couplings where they are larger) is a singular
-    // system
-    const Eigen::Matrix<double, 6, 1> pivots =
-        lu_.matrixLU().diagonal().cwiseAbs();
-    if
-    (
-        !(
-            pivots.minCoeff()
-          > 64*std::numeric_limits<double>::epsilon()*pivots.maxCoeff()
-        )
-    )
+    // Singular to round-off: a reciprocal condition number (estimated in
+    // the 1-norm) within a few round-offs of zero. The pivots alone can miss
+    // it, partial pivoting not revealing the rank
+    const double rcond = lu_.rcond();
+    if (!(rcond > 64*std::numeric_limits<double>::epsilon()))
     {
-        throw std::runtime_error("fiber motion system is singular");
+        throw std::runtime_error
+        (
+            "fiber motion system is singular to round-off (reciprocal"
+            " condition number " + formatNumber(rcond) + ")"
+        );
     }
     factorised_ = true;
 }

@@ -23,7 +23,9 @@ Description
     the stiffness of its exchange with the fluid. The matrix, equilibrated
     by its diagonal, is factorised (LU with partial pivoting) at the first
     solve and the factors kept for the solves that follow until a law
-    changes it.
+    changes it; a system whose reciprocal condition number lies within
+    64 round-offs of zero is refused as singular (a contact some 1e13
+    times stiffer than the fiber's drag).
 
 SourceFiles
     fiberMotionSystem.C

@@ -369,7 +369,9 @@ inline void fiberCore::periodicPoleSum::addPartner
 {
     // Inline: most candidates of a cell list lie out of range. Each
     // image by its own centre, where the cut-off takes them so: no nearer
-    // than its fiber's, in the box
+    // than its fiber's, in the box (the fibers' centres lie between the
+    // walls, which the cloud keeps them to), so that a partner beyond the
+    // range, and a bin of the cell list beyond it, has none in range
     if (!settings_.cutoffEachImage)
     {
         if (inRange(d, range))

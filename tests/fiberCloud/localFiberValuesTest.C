@@ -14,7 +14,7 @@ Description
     place another fiber holds, beyond the update's places, or not set at
     this update (a value of the update before) stops with the values'
     name, and leaves the values readable. Prints each check and exits
-    non-zero on a failure (ctest case.localFiberValues).
+    non-zero on a failure (ctest unit.localFiberValues).
 
 \*---------------------------------------------------------------------------*/
 
@@ -71,8 +71,9 @@ int main()
     );
     check
     (
-        "places beyond the update's stop",
+        "places beyond the update's stop, read or set",
         stops([&]{ values.at(3, 10); }) && stops([&]{ values.at(-1, 10); })
+     && stops([&]{ values.set(3, 13); })
     );
 
     // The next update sets only the first fiber: the others' values are

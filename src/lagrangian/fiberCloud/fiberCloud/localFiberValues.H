@@ -80,9 +80,16 @@ public:
         }
 
         //- The value of the fiber with the given id at the given place,
-        //  set at this update
+        //  set at this update; stop if the place is not among the update's
         Type& set(const label place, const label id)
         {
+            if (place < 0 || place >= entries_.size())
+            {
+                FatalErrorInFunction
+                    << "fiber " << id << " sets its " << name_
+                    << " at place " << place << " of " << entries_.size()
+                    << exit(FatalError);
+            }
             entry& e = entries_[place];
             e.id = id;
             e.update = update_;
