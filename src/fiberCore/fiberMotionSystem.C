@@ -116,9 +116,15 @@ void fiberCore::fiberMotionSystem::factorise() const
     lu_.compute(scale_.asDiagonal()*A_*scale_.asDiagonal());
 
     // Singular to round-off: a reciprocal condition number (estimated in
-    // the 1-norm) within a few round-offs of zero. The pivots alone can miss
-    // it, partial pivoting not revealing the rank
-    const double rcond = lu_.rcond();
+    // the 1-norm) within a few round-offs of zero. The pivots alone can
+    // miss it, partial pivoting not revealing the rank; the estimate, some
+    // solves dearer than the solve, is taken where a pivot falls below a
+    // millionth of the largest (a rank-deficient system's last pivot lies
+    // at round-off), and a system whose pivots all stay above is solved
+    const Eigen::Matrix<double, 6, 1> pivots =
+        lu_.matrixLU().diagonal().cwiseAbs();
+    const double rcond =
+        pivots.minCoeff() < 1e-6*pivots.maxCoeff() ? lu_.rcond() : 1;
     if (!(rcond > 64*std::numeric_limits<double>::epsilon()))
     {
         throw std::runtime_error

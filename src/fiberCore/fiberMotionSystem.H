@@ -25,7 +25,8 @@ Description
     solve and the factors kept for the solves that follow until a law
     changes it; a system whose reciprocal condition number lies within
     64 round-offs of zero is refused as singular (a contact some 1e13
-    times stiffer than the fiber's drag).
+    times stiffer than the fiber's drag), the number estimated where a
+    pivot falls below a millionth of the largest.
 
 SourceFiles
     fiberMotionSystem.C
